@@ -1,0 +1,1 @@
+crossdyn_adapter_summary("mujoco: not yet written")

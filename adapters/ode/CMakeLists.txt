@@ -1,0 +1,1 @@
+crossdyn_adapter_summary("ode: not yet written")

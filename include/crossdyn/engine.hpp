@@ -1,0 +1,289 @@
+// The adapter contract: what one physics engine offers crossdyn.
+//
+// Every engine, the analytic reference included, is an `Engine`. The public
+// methods are non-virtual: they check sizes, finiteness and capability once,
+// here, and then call the adapter's protected `do_*` hooks, so every adapter
+// refuses bad input the same way (the conformance suite checks it).
+//
+// Units: q [rad], qd [rad/s], qdd [rad/s²], tau [N·m], energies [J],
+// lengths [m], dt [s]. Vectors have dimension arm.dof(), joint order base to
+// tip. Joint coordinates follow include/crossdyn/arm.hpp.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "crossdyn/arm.hpp"
+
+namespace crossdyn {
+
+// Bad input from a user: a file, a value, a size (CLI exit status 2).
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// The engine cannot honestly do what was asked (CLI exit status 2).
+struct Unsupported : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// The engine itself failed (an error callback fired, a step diverged).
+struct EngineError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// How an engine offers one quantity.
+enum class Support {
+  native,   // computed by the engine's own routine for it
+  derived,  // computed exactly from other engine routines (say how in `how`)
+  none,     // not offered; `how` says why
+};
+
+inline const char* to_string(Support s) {
+  switch (s) {
+    case Support::native: return "native";
+    case Support::derived: return "derived";
+    case Support::none: return "none";
+  }
+  return "?";
+}
+
+struct Capability {
+  Support support = Support::none;
+  std::string how;  // for derived: the method; for none: the reason
+  bool offered() const { return support != Support::none; }
+};
+
+struct Capabilities {
+  Capability inverse_dynamics;  // tau(q, qd, qdd), damping included
+  Capability forward_dynamics;  // qdd(q, qd, tau), damping included
+  Capability mass_matrix;       // M(q)
+  Capability bias;              // C(q, qd) qd + G(q), damping excluded
+  Capability energy;            // T and U of the current state
+  Capability joint_separation;  // largest joint-anchor gap (maximal coords)
+};
+
+// One setting that changes the physics, for the defaults audit.
+struct Setting {
+  std::string name;            // e.g. "linear_damping"
+  std::string value;           // what crossdyn used
+  std::string engine_default;  // what the engine does if left alone
+  std::string note;            // why crossdyn changed it, or what it means
+  bool overridden() const { return value != engine_default; }
+};
+
+struct EngineInfo {
+  std::string name;          // engine name, e.g. "mujoco"
+  std::string variant;       // e.g. "rk4"
+  std::string library;       // e.g. "MuJoCo"
+  std::string version;       // read from the library at run time
+  std::string precision;     // "float64" or "float32"
+  std::string coordinates;   // "reduced" or "maximal"
+  std::string integrator;    // e.g. "semi-implicit Euler"
+  int integrator_order = 0;  // expected global order of the stepper (1, 4, ...)
+  std::vector<Setting> settings;
+  std::string id() const { return name + ":" + variant; }
+};
+
+struct Energy {
+  double kinetic = 0.0;    // T [J]
+  double potential = 0.0;  // U [J], zero at the height of the base
+  double total() const { return kinetic + potential; }
+};
+
+// What an adapter is built with besides the arm.
+struct EngineConfig {
+  std::string variant;                         // empty: the engine's default
+  double dt = 1e-3;                            // step [s], > 0
+  std::map<std::string, std::string> options;  // engine-specific, validated
+};
+
+// Reads engine options by name; anything left unread is a typo and
+// `finish()` names it. Adapters use it so that no option is ignored silently.
+class OptionReader {
+ public:
+  OptionReader(std::string engine, std::map<std::string, std::string> options)
+      : engine_(std::move(engine)), left_(std::move(options)) {}
+
+  double number(const std::string& key, double fallback) {
+    auto it = left_.find(key);
+    if (it == left_.end()) return fallback;
+    const std::string text = it->second;
+    left_.erase(it);
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(text, &used);
+      if (used == text.size() && std::isfinite(v)) return v;
+    } catch (const std::exception&) {
+    }
+    throw InputError(engine_ + ": option " + key + "='" + text + "' is not a finite number");
+  }
+  int integer(const std::string& key, int fallback) {
+    const double v = number(key, fallback);
+    if (v != static_cast<double>(static_cast<int>(v)))
+      throw InputError(engine_ + ": option " + key + " must be an integer");
+    return static_cast<int>(v);
+  }
+  std::string text(const std::string& key, const std::string& fallback) {
+    auto it = left_.find(key);
+    if (it == left_.end()) return fallback;
+    std::string v = it->second;
+    left_.erase(it);
+    return v;
+  }
+  void finish() const {
+    if (left_.empty()) return;
+    throw InputError(engine_ + ": unknown option '" + left_.begin()->first + "'");
+  }
+
+ private:
+  std::string engine_;
+  std::map<std::string, std::string> left_;
+};
+
+class Engine {
+ public:
+  using Vector = Eigen::VectorXd;
+  using Matrix = Eigen::MatrixXd;
+
+  virtual ~Engine() = default;
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  virtual EngineInfo info() const = 0;
+  virtual Capabilities capabilities() const = 0;
+
+  int dof() const { return arm_.dof(); }
+  double dt() const { return dt_; }
+  const Arm& arm() const { return arm_; }
+
+  // State in joint coordinates.
+  void set_state(const Vector& q, const Vector& qd) {
+    check("set_state", "q", q);
+    check("set_state", "qd", qd);
+    do_set_state(q, qd);
+  }
+  Vector q() const { return do_q(); }
+  Vector qd() const { return do_qd(); }
+
+  // Advance by dt with joint torques tau held constant over the step.
+  void step(const Vector& tau) {
+    check("step", "tau", tau);
+    do_step(tau);
+  }
+
+  // Does not change the engine's state (adapters restore what they touch).
+  Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) {
+    require(capabilities().inverse_dynamics, "inverse dynamics");
+    check("inverse_dynamics", "q", q);
+    check("inverse_dynamics", "qd", qd);
+    check("inverse_dynamics", "qdd", qdd);
+    return do_inverse_dynamics(q, qd, qdd);
+  }
+  Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) {
+    require(capabilities().forward_dynamics, "forward dynamics");
+    check("forward_dynamics", "q", q);
+    check("forward_dynamics", "qd", qd);
+    check("forward_dynamics", "tau", tau);
+    return do_forward_dynamics(q, qd, tau);
+  }
+  Matrix mass_matrix(const Vector& q) {
+    require(capabilities().mass_matrix, "mass matrix");
+    check("mass_matrix", "q", q);
+    return do_mass_matrix(q);
+  }
+  Vector bias(const Vector& q, const Vector& qd) {
+    require(capabilities().bias, "bias");
+    check("bias", "q", q);
+    check("bias", "qd", qd);
+    return do_bias(q, qd);
+  }
+  // Energy of the current state, as the engine itself computes it.
+  Energy energy() {
+    require(capabilities().energy, "energy");
+    return do_energy();
+  }
+  // Largest distance between the two bodies' copies of a joint anchor [m].
+  double joint_separation() {
+    require(capabilities().joint_separation, "joint separation");
+    return do_joint_separation();
+  }
+
+ protected:
+  Engine(const Arm& arm, const EngineConfig& config) : arm_(arm), dt_(config.dt) {
+    if (!(config.dt > 0.0) || !std::isfinite(config.dt))
+      throw InputError("dt must be a finite number > 0 s (got " + std::to_string(config.dt) + ")");
+    if (arm.links.empty()) throw InputError("the arm has no links");
+  }
+
+  virtual void do_set_state(const Vector& q, const Vector& qd) = 0;
+  virtual Vector do_q() const = 0;
+  virtual Vector do_qd() const = 0;
+  virtual void do_step(const Vector& tau) = 0;
+  virtual Vector do_inverse_dynamics(const Vector&, const Vector&, const Vector&) { return {}; }
+  virtual Vector do_forward_dynamics(const Vector&, const Vector&, const Vector&) { return {}; }
+  virtual Matrix do_mass_matrix(const Vector&) { return {}; }
+  virtual Vector do_bias(const Vector&, const Vector&) { return {}; }
+  virtual Energy do_energy() { return {}; }
+  virtual double do_joint_separation() { return 0.0; }
+
+ private:
+  void check(const char* what, const char* name, const Vector& v) const {
+    if (v.size() != dof())
+      throw InputError(std::string(what) + ": " + name + " has " + std::to_string(v.size()) +
+                       " entries, the arm has " + std::to_string(dof()) + " joints");
+    if (!v.allFinite()) throw InputError(std::string(what) + ": " + name + " is not finite");
+  }
+  void require(const Capability& c, const char* what) const {
+    if (!c.offered()) throw Unsupported(info().id() + " offers no " + what + ": " + c.how);
+  }
+
+  Arm arm_;
+  double dt_;
+};
+
+// What an adapter plugin exports. One plugin may offer several engines
+// (bullet and bullet-rigid share a library build).
+struct EngineEntry {
+  std::string name;                   // engine name, unique across plugins
+  std::string default_variant;        // used for a bare NAME
+  std::vector<std::string> variants;  // every accepted variant
+  std::string summary;                // one line for `crossdyn engines`
+};
+
+class Plugin {
+ public:
+  virtual ~Plugin() = default;
+  virtual std::vector<EngineEntry> engines() const = 0;
+  // config.variant is never empty here: the registry fills in the default.
+  virtual std::unique_ptr<Engine> create(const std::string& name, const Arm& arm,
+                                         const EngineConfig& config) const = 0;
+
+  // Engine-native model files this plugin can write (e.g. "mjcf"), and the
+  // text of one for `arm`. Throws InputError for a format not listed.
+  virtual std::vector<std::string> export_formats() const { return {}; }
+  virtual std::string export_model(const std::string& format, const Arm& /*arm*/) const {
+    throw InputError("no engine exports format '" + format + "'");
+  }
+};
+
+// Bump when anything above changes layout or meaning.
+inline constexpr int kPluginAbiVersion = 1;
+
+}  // namespace crossdyn
+
+// Every plugin defines exactly this symbol (use CROSSDYN_DEFINE_PLUGIN).
+// `abi_version` receives kPluginAbiVersion as the plugin was compiled.
+#define CROSSDYN_PLUGIN_SYMBOL "crossdyn_plugin_v1"
+using crossdyn_plugin_fn = const crossdyn::Plugin* (*)(int* abi_version);
+
+#define CROSSDYN_DEFINE_PLUGIN(PluginClass)                                                     \
+  extern "C" __attribute__((visibility("default"))) const crossdyn::Plugin* crossdyn_plugin_v1( \
+      int* abi_version) {                                                                       \
+    static const PluginClass plugin;                                                            \
+    *abi_version = crossdyn::kPluginAbiVersion;                                                 \
+    return &plugin;                                                                             \
+  }

@@ -1,0 +1,50 @@
+# What built this crossdyn, for `--version` and the reports' reproducibility block.
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE CROSSDYN_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT CROSSDYN_GIT_DESCRIBE)
+  set(CROSSDYN_GIT_DESCRIBE "${PROJECT_VERSION}")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+set(CROSSDYN_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
+if(CROSSDYN_WERROR)
+  string(APPEND CROSSDYN_FLAGS " -Werror")
+endif()
+configure_file(version.hpp.in ${CMAKE_BINARY_DIR}/generated/crossdyn/version.hpp @ONLY)
+
+# The public adapter contract: header-only, Eigen and the standard library.
+add_library(crossdyn_interface INTERFACE)
+target_include_directories(crossdyn_interface INTERFACE ${PROJECT_SOURCE_DIR}/include
+                                                        ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(crossdyn_interface INTERFACE Eigen3::Eigen)
+
+# model/: arm description, loading, validation. Knows no engine.
+add_library(crossdyn_model STATIC model/model_file.cpp)
+target_include_directories(crossdyn_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crossdyn_model PUBLIC crossdyn_interface PRIVATE yaml-cpp crossdyn_warnings)
+
+# analytic/: the Lagrangian model, closed forms, Newton-Euler, integrators.
+add_library(crossdyn_analytic STATIC
+  analytic/lagrangian.cpp
+  analytic/newton_euler.cpp
+  analytic/closed_form.cpp
+  analytic/integrators.cpp)
+target_include_directories(crossdyn_analytic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crossdyn_analytic PUBLIC crossdyn_interface PRIVATE Boost::headers crossdyn_warnings)
+
+# Everything the CLI needs above the model: CSV, plugin registry.
+add_library(crossdyn_core STATIC
+  io/csv.cpp
+  engine/registry.cpp)
+target_include_directories(crossdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crossdyn_core PUBLIC crossdyn_model crossdyn_analytic ${CMAKE_DL_LIBS}
+                                    PRIVATE crossdyn_warnings)
+
+add_executable(crossdyn
+  cli/main.cpp
+  cli/engine_args.cpp
+  cli/commands_dynamics.cpp
+  cli/commands_info.cpp)
+target_link_libraries(crossdyn PRIVATE crossdyn_core CLI11::CLI11 nlohmann_json::nlohmann_json
+                                       crossdyn_warnings)
