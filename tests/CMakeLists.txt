@@ -9,3 +9,18 @@ foreach(engine mujoco bullet ode)
     add_subdirectory(engines/${engine})
   endif()
 endforeach()
+
+# The analytic model, the model loader and the CLI: crossdyn's own foundation.
+add_executable(foundation_tests
+  analytic/test_lagrangian_properties.cpp
+  analytic/test_closed_form.cpp
+  analytic/test_sympy_reference.cpp
+  analytic/test_integrators.cpp
+  model/test_model_file.cpp
+  cli/test_cli_dynamics.cpp)
+target_include_directories(foundation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(foundation_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}
+                                                    CROSSDYN_EXE="$<TARGET_FILE:crossdyn>")
+target_link_libraries(foundation_tests PRIVATE crossdyn_core GTest::gmock GTest::gtest_main crossdyn_warnings)
+add_dependencies(foundation_tests crossdyn crossdyn-analytic)
+gtest_discover_tests(foundation_tests DISCOVERY_TIMEOUT 30)
