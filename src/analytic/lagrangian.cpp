@@ -3,17 +3,20 @@
 #include <cmath>
 
 namespace crossdyn::analytic {
-namespace {
 
-// Absolute link angles φ_k = q_1 + ... + q_k [rad].
-Vector absolute_angles(const Vector& q) {
-  Vector phi(q.size());
-  double sum = 0.0;
-  for (Eigen::Index k = 0; k < q.size(); ++k) phi[k] = sum += q[k];
-  return phi;
-}
-
-}  // namespace
+// Sines and cosines of the absolute link angles φ_k = q_1 + ... + q_k,
+// computed once per call of a public function.
+struct Angles {
+  Vector s, c;
+  explicit Angles(const Vector& q) : s(q.size()), c(q.size()) {
+    double phi = 0.0;
+    for (Eigen::Index k = 0; k < q.size(); ++k) {
+      phi += q[k];
+      s[k] = std::sin(phi);
+      c[k] = std::cos(phi);
+    }
+  }
+};
 
 Lagrangian::Lagrangian(Arm arm) : arm_(std::move(arm)) {
   for (const Link& l : arm_.links) izz_.push_back(l.izz());
@@ -26,43 +29,48 @@ static double lever(const Arm& arm, int k, int i) {
 }
 
 Eigen::Vector2d Lagrangian::com_position(const Vector& q, int i) const {
-  const Vector phi = absolute_angles(q);
+  const Angles a(q);
   Eigen::Vector2d p = Eigen::Vector2d::Zero();
-  for (int k = 0; k <= i; ++k) p += lever(arm_, k, i) * Eigen::Vector2d(std::cos(phi[k]), std::sin(phi[k]));
+  for (int k = 0; k <= i; ++k) p += lever(arm_, k, i) * Eigen::Vector2d(a.c[k], a.s[k]);
   return p;
 }
 
-Matrix Lagrangian::com_jacobian(const Vector& q, int i) const {
-  const Vector phi = absolute_angles(q);
+Matrix Lagrangian::com_jacobian(const Vector& q, int i) const { return jacobian(Angles(q), i); }
+
+Matrix Lagrangian::jacobian(const Angles& a, int i) const {
   Matrix J = Matrix::Zero(2, dof());
   // ∂p_ci/∂q_j = Σ_{k=j..i} r_k (−sin φ_k, cos φ_k), since ∂φ_k/∂q_j = 1 for j ≤ k.
   for (int j = 0; j <= i; ++j)
     for (int k = j; k <= i; ++k) {
       const double r = lever(arm_, k, i);
-      J(0, j) -= r * std::sin(phi[k]);
-      J(1, j) += r * std::cos(phi[k]);
+      J(0, j) -= r * a.s[k];
+      J(1, j) += r * a.c[k];
     }
   return J;
 }
 
 Matrix Lagrangian::com_jacobian_partial(const Vector& q, int i, int l) const {
-  const Vector phi = absolute_angles(q);
+  return jacobian_partial(Angles(q), i, l);
+}
+
+Matrix Lagrangian::jacobian_partial(const Angles& a, int i, int l) const {
   Matrix dJ = Matrix::Zero(2, dof());
   // ∂/∂q_l of column j: Σ_{k=max(j,l)..i} r_k (−cos φ_k, −sin φ_k).
   for (int j = 0; j <= i; ++j)
     for (int k = std::max(j, l); k <= i; ++k) {
       const double r = lever(arm_, k, i);
-      dJ(0, j) -= r * std::cos(phi[k]);
-      dJ(1, j) -= r * std::sin(phi[k]);
+      dJ(0, j) -= r * a.c[k];
+      dJ(1, j) -= r * a.s[k];
     }
   return dJ;
 }
 
 Matrix Lagrangian::mass_matrix(const Vector& q) const {
   const int n = dof();
+  const Angles a(q);
   Matrix M = Matrix::Zero(n, n);
   for (int i = 0; i < n; ++i) {
-    const Matrix Jv = com_jacobian(q, i);
+    const Matrix Jv = jacobian(a, i);
     // Jω_i has z-row (1 ... 1 0 ... 0): ones for the joints at or below link i.
     Vector jw = Vector::Zero(n);
     jw.head(i + 1).setOnes();
@@ -73,11 +81,13 @@ Matrix Lagrangian::mass_matrix(const Vector& q) const {
 
 std::vector<Matrix> Lagrangian::mass_matrix_partials(const Vector& q) const {
   const int n = dof();
+  const Angles a(q);
   std::vector<Matrix> dM(n, Matrix::Zero(n, n));
   for (int i = 0; i < n; ++i) {
-    const Matrix Jv = com_jacobian(q, i);
-    for (int l = 0; l < n; ++l) {
-      const Matrix dJ = com_jacobian_partial(q, i, l);
+    const Matrix Jv = jacobian(a, i);
+    // ∂Jv_i/∂q_l vanishes for l > i (link i does not move with later joints).
+    for (int l = 0; l <= i; ++l) {
+      const Matrix dJ = jacobian_partial(a, i, l);
       const Matrix term = dJ.transpose() * Jv;  // Jω is constant: no rotational term
       dM[l] += arm_.links[i].mass * (term + term.transpose());
     }
@@ -97,8 +107,9 @@ Matrix Lagrangian::coriolis_matrix(const Vector& q, const Vector& qd) const {
 
 Vector Lagrangian::gravity_torque(const Vector& q) const {
   const Eigen::Vector2d g(arm_.gravity[0], arm_.gravity[1]);  // gz does no work in the plane
+  const Angles a(q);
   Vector G = Vector::Zero(dof());
-  for (int i = 0; i < dof(); ++i) G -= arm_.links[i].mass * com_jacobian(q, i).transpose() * g;
+  for (int i = 0; i < dof(); ++i) G -= arm_.links[i].mass * jacobian(a, i).transpose() * g;
   return G;
 }
 

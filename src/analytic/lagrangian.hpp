@@ -15,6 +15,8 @@
 
 namespace crossdyn::analytic {
 
+struct Angles;
+
 using Vector = Eigen::VectorXd;
 using Matrix = Eigen::MatrixXd;
 
@@ -56,6 +58,9 @@ class Lagrangian {
   Energy energy(const Vector& q, const Vector& qd) const;
 
  private:
+  Matrix jacobian(const Angles& a, int i) const;
+  Matrix jacobian_partial(const Angles& a, int i, int l) const;
+
   Arm arm_;
   std::vector<double> izz_;  // [kg·m²]
 };
