@@ -1,1 +1,25 @@
-crossdyn_adapter_summary("mujoco: not yet written")
+# MuJoCo adapter: built when MuJoCo's CMake package (Debian libmujoco-dev) is
+# found. MuJoCo headers are used only in this folder (and its tests).
+# GLOBAL: tests/engines/mujoco links the same imported target.
+find_package(mujoco QUIET GLOBAL)
+if(mujoco_FOUND)
+  # Debian's libmujoco-dev 2.2.2 lists /usr/include/libqhull_r/ among the
+  # target's include directories, which exists only with libqhull-dev and
+  # which MuJoCo's public headers do not need. CMake refuses a missing
+  # directory, so keep only those that exist.
+  get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  set(_mujoco_kept "")
+  foreach(_dir IN LISTS _mujoco_includes)
+    if(EXISTS "${_dir}")
+      list(APPEND _mujoco_kept "${_dir}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_kept}")
+
+  crossdyn_add_adapter(mujoco
+    SOURCES mjcf.cpp mujoco_support.cpp mujoco_engine.cpp
+    LIBRARIES mujoco::mujoco)
+  crossdyn_adapter_summary("mujoco: built (MuJoCo ${mujoco_VERSION})")
+else()
+  crossdyn_adapter_summary("mujoco: left out (no MuJoCo CMake package found; install libmujoco-dev or set mujoco_DIR)")
+endif()
