@@ -1,1 +1,29 @@
-crossdyn_adapter_summary("ode: not yet written")
+# ODE adapter: Debian's libode-dev (0.16.x, double precision), via pkg-config.
+# GLOBAL: tests/engines/ode links PkgConfig::ODE too.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(ODE QUIET IMPORTED_TARGET GLOBAL ode)
+endif()
+
+if(NOT PkgConfig_FOUND)
+  crossdyn_adapter_summary("ode: left out (pkg-config not found)")
+  return()
+endif()
+if(NOT ODE_FOUND)
+  crossdyn_adapter_summary("ode: left out (pkg-config module 'ode' not found; install libode-dev)")
+  return()
+endif()
+
+crossdyn_add_adapter(ode SOURCES ode_engine.cpp LIBRARIES PkgConfig::ODE)
+# ODE's headers are included as system headers so -Werror covers crossdyn's
+# code only. ode/precision.h defines dDOUBLE unless dIDESINGLE is set; the
+# pkg-config cflags of Debian's package give no precision flag, so crossdyn
+# defines dIDEDOUBLE to ask for double explicitly, and checks the library's
+# build at run time (dCheckConfiguration("ODE_double_precision")).
+get_target_property(_ode_includes PkgConfig::ODE INTERFACE_INCLUDE_DIRECTORIES)
+if(_ode_includes)
+  target_include_directories(crossdyn-ode SYSTEM PRIVATE ${_ode_includes})
+endif()
+target_compile_definitions(crossdyn-ode PRIVATE dIDEDOUBLE
+                                                CROSSDYN_ODE_PKG_VERSION="${ODE_VERSION}")
+crossdyn_adapter_summary("ode: built (ODE ${ODE_VERSION})")
