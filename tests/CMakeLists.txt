@@ -24,3 +24,17 @@ target_compile_definitions(foundation_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE
 target_link_libraries(foundation_tests PRIVATE crossdyn_core GTest::gmock GTest::gtest_main crossdyn_warnings)
 add_dependencies(foundation_tests crossdyn crossdyn-analytic)
 gtest_discover_tests(foundation_tests DISCOVERY_TIMEOUT 30)
+
+# The conformance suite: one test per engine variant x model x check, over
+# every plugin this build produced (tests/conformance/tolerances.hpp).
+add_executable(conformance_tests
+  conformance/test_conformance.cpp
+  conformance/test_conformance_catches.cpp)
+target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(conformance_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE})
+target_link_libraries(conformance_tests PRIVATE crossdyn_core GTest::gtest_main crossdyn_warnings)
+# Plugins are loaded at run time: build them first.
+foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
+  add_dependencies(conformance_tests crossdyn-${adapter})
+endforeach()
+gtest_discover_tests(conformance_tests TEST_PREFIX "conformance." DISCOVERY_TIMEOUT 60)
