@@ -121,12 +121,13 @@ class MujocoEngine final : public Engine {
   void do_step(const Vector& tau) override {
     mjData* d = data_.get();
     copy_in(d->qfrc_applied, tau);  // generalized force on each hinge [N·m]
-    int bad_before = bad_count(d);
+    const int bad_before = bad_count(d);
+    const double t0 = d->time;  // [s]; MuJoCo resets time on a bad state
     trapped("mujoco: mj_step", [&] { mj_step(model_.get(), d); });
     // MuJoCo answers a non-finite state with a warning and mj_resetData:
     // never pass that off as a trajectory.
     if (bad_count(d) != bad_before || !copy_out(d->qpos).allFinite() || !copy_out(d->qvel).allFinite())
-      throw EngineError("mujoco: the state diverged at t = " + format_exact(d->time) +
+      throw EngineError("mujoco: the state diverged in the step from t = " + format_exact(t0) +
                         " s (MuJoCo: " + last_warning() + ")");
   }
 

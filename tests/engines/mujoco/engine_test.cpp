@@ -125,6 +125,30 @@ TEST(MujocoEngine, EulerStepIsSemiImplicitEuler) {
   EXPECT_LT((engine->qd() - qd).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+TEST(MujocoEngine, EulerTreatsDampingImplicitly) {
+  // MuJoCo 2.2's Euler solves (M + h D) qdd = tau - C qd - G - D qd, then
+  // qd += h qdd, q += h qd: damping is integrated implicitly, so with damping
+  // mujoco:euler is not analytic:euler (both first order; they differ by
+  // O(h) in qd per unit time).
+  const Arm arm = damped_arm();
+  const double h = 1e-3;
+  auto engine = make("mujoco:euler", arm, h);
+  const analytic::Lagrangian ref(arm);
+  const Vector q = Vector::LinSpaced(3, 0.3, 0.1), qd = Vector::LinSpaced(3, -0.4, 0.7);
+  const Vector tau = Vector::LinSpaced(3, 1.0, -2.0);
+  engine->set_state(q, qd);
+  engine->step(tau);
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(3, 3);
+  for (int i = 0; i < 3; ++i) D(i, i) = arm.links[i].damping;
+  const Vector qdd = (ref.mass_matrix(q) + h * D).ldlt().solve(tau - ref.bias(q, qd) - D * qd);
+  const Vector qd1 = qd + h * qdd, q1 = q + h * qd1;
+  EXPECT_LT((engine->qd() - qd1).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((engine->q() - q1).cwiseAbs().maxCoeff(), 1e-15);
+  // The explicit step differs at first order in h.
+  const Vector qd_explicit = qd + h * ref.forward_dynamics(q, qd, tau);
+  EXPECT_GT((engine->qd() - qd_explicit).cwiseAbs().maxCoeff(), 1e-7);
+}
+
 TEST(MujocoEngine, InfoAndExport) {
   auto engine = make("mujoco", default_arm());
   const EngineInfo i = engine->info();

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "mjcf.hpp"
 #include "model/model_file.hpp"
@@ -81,8 +82,15 @@ TEST(MujocoErrors, UntrappedErrorStillThrows) {
 }
 
 TEST(MujocoErrors, WarningsGoToStderrNotStdout) {
+  // Unhandled, MuJoCo prints warnings on stdout, into crossdyn's CSV.
   install_handlers();
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
   mju_warning("a deliberate warning");
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(out, "");
+  EXPECT_NE(err.find("MuJoCo warning: a deliberate warning"), std::string::npos) << err;
   EXPECT_EQ(last_warning(), "a deliberate warning");
 }
 
@@ -96,6 +104,8 @@ TEST(MujocoErrorsDeathTest, WithoutAHandlerMuJoCoEndsTheProcess) {
   EXPECT_EXIT(
       {
         if (!std::freopen("/dev/null", "r", stdin)) std::exit(8);
+        // MuJoCo also appends the error to MUJOCO_LOG.TXT in the working directory.
+        std::filesystem::current_path(std::filesystem::temp_directory_path());
         mju_user_error = nullptr;
         mju_error("no handler");
         std::exit(7);
