@@ -16,6 +16,11 @@
 //   iterations=N  quickstep only: SOR iterations [20]
 //   sor_w=W       quickstep only: SOR over-relaxation [1.3]
 //
+// dWorldQuickStep reorders constraints at random using ODE's process-wide
+// generator; each engine keeps its own seed (reset to 0 by set_state) and
+// swaps it in around its steps, so runs are reproducible whatever else ran
+// in the process (a mutex guards the global generator across threads).
+//
 // Joint damping of the model (d_i) is applied as an explicit hinge torque
 // -d_i qd_i evaluated at the start of each step; ODE's own world and body
 // damping stay at 0. Energy is computed from the body states (positions,
@@ -294,6 +299,8 @@ class OdeEngine final : public Engine {
       i.settings.push_back({"iterations", std::to_string(iterations_), std::to_string(d.iterations),
                             "dWorldQuickStep SOR iterations per step"});
       i.settings.push_back({"sor_w", num(sor_w_), num(d.sor_w), "dWorldQuickStep over-relaxation"});
+      i.settings.push_back({"random_seed", "0 at set_state, per engine", "process-wide, shared",
+                            "seed of the random constraint reordering (dRandSetSeed around each quickstep)"});
     }
     return i;
   }
@@ -341,6 +348,7 @@ class OdeEngine final : public Engine {
       dBodyEnable(b);
     }
     q_ref_ = q;
+    rand_seed_ = kRandSeed;
     unwrap();
   }
 
@@ -365,8 +373,17 @@ class OdeEngine final : public Engine {
       int ok = 0;
       if (stepper_ == Stepper::step)
         ok = dWorldStep(world_.get(), dt());
-      else
+      else {
+        // dWorldQuickStep reorders its constraints at random with ODE's one
+        // process-wide generator (dRandInt): give each engine its own seed
+        // so a trajectory depends only on its own history. The lock keeps
+        // engines on other threads off the generator meanwhile.
+        static std::mutex rand_mutex;
+        const std::lock_guard<std::mutex> lock(rand_mutex);
+        dRandSetSeed(rand_seed_);
         ok = dWorldQuickStep(world_.get(), dt());
+        rand_seed_ = dRandGetSeed();
+      }
       if (!ok) throw EngineError("ode: the step ran out of memory");
       unwrap();
       if (!q_ref_.allFinite() || !do_qd().allFinite()) throw EngineError("ode: the state diverged");
@@ -472,6 +489,9 @@ class OdeEngine final : public Engine {
   std::vector<Body> bodies_;
   JointGroup group_;
   std::vector<Hinge> hinges_;
+
+  static constexpr unsigned long kRandSeed = 0;  // ODE's own initial seed
+  unsigned long rand_seed_ = kRandSeed;          // quickstep's generator state
 
   Vector q_ref_;        // unwrapped joint angles [rad]
   std::string broken_;  // why the last step failed, empty if it did not

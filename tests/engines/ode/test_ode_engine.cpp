@@ -194,6 +194,26 @@ TEST(OdeEngine, AnglesAreUnwrapped) {
   EXPECT_NEAR(e->q()[1], 0.0, 1e-3);
 }
 
+// dWorldQuickStep shuffles constraints with ODE's process-wide generator;
+// the adapter gives each engine its own seed, reset by set_state.
+TEST(OdeEngine, QuickstepIsReproducible) {
+  const Vector q0{{0.3, -0.2, 0.1}};
+  auto a = make("ode:quickstep", arm3());
+  auto b = make("ode:quickstep", arm3());
+  a->set_state(q0, Vector::Zero(3));
+  b->set_state(q0, Vector::Zero(3));
+  for (int k = 0; k < 3000; ++k) {
+    a->step(Vector::Zero(3));
+    if (k % 3 == 0) dRandInt(1000);  // someone else uses the generator
+    b->step(Vector::Zero(3));
+  }
+  EXPECT_EQ(a->q(), b->q());
+  const Vector end = a->q();
+  a->set_state(q0, Vector::Zero(3));
+  for (int k = 0; k < 3000; ++k) a->step(Vector::Zero(3));
+  EXPECT_EQ(a->q(), end);
+}
+
 TEST(OdeEngine, JointSeparationStaysSmall) {
   auto e = make("ode", arm3(), 1e-3);
   e->set_state(Vector{{0.3, -0.2, 0.1}}, Vector::Zero(3));
