@@ -89,6 +89,9 @@ class MultiBodyEngine final : public Engine {
     // The joint damping torque is held at its start-of-step value over all
     // four RK4 stages, so with damping the scheme is first order.
     i.integrator_order = rk4 && !arm().has_damping() ? 4 : 1;
+    // Semi-implicit Euler evaluates the damping torque at the step's start,
+    // as Bullet's Euler does; RK4 with a frozen damping torque has no match.
+    i.matched_integrator = rk4 ? (arm().has_damping() ? "" : "rk4") : "euler";
     const std::string damping_note =
         "applied inside Bullet's forward dynamics as a drag on every link; left on, accelerations are off "
         "by ~1 rad/s^2 and the swinging arm loses its energy (option link_damping)";

@@ -82,6 +82,7 @@ class RigidEngine final : public Engine {
     i.coordinates = "maximal";
     i.integrator = "semi-implicit Euler with velocity-level sequential-impulse joint constraints";
     i.integrator_order = 1;
+    i.matched_integrator = "";  // the constraint solver has no analytic counterpart
     const btContactSolverInfo& s = w_.world->getSolverInfo();
     const btContactSolverInfo bullet;  // Bullet's defaults
     const btRigidBody& b = *w_.links.front();
