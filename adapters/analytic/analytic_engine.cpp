@@ -10,7 +10,9 @@
 //   handout   the handout's 2-link equations as printed, mistakes kept
 //
 // Options: integrator=euler|rk4|rkf78 (overrides the variant's),
-//          abs_tol, rel_tol (RKF78 error control, default 1e-13 each).
+//          abs_tol, rel_tol (RKF78 error control, default 1e-13 each),
+//          substeps=N (RKF78 steps at most dt/N; the harness halves the step
+//          to estimate the reference's own error).
 #include <cmath>
 
 #include "analytic/closed_form.hpp"
@@ -60,6 +62,8 @@ class AnalyticEngine final : public Engine {
     abs_tol_ = options.number("abs_tol", kDefaultTolerance);
     rel_tol_ = options.number("rel_tol", kDefaultTolerance);
     if (!(abs_tol_ > 0.0) || !(rel_tol_ > 0.0)) throw InputError("analytic: abs_tol and rel_tol must be > 0");
+    substeps_ = options.integer("substeps", 1);
+    if (substeps_ < 1) throw InputError("analytic: substeps must be >= 1");
     options.finish();
     if (formulation_ == Formulation::closed && arm.dof() != 2 && arm.dof() != 3)
       throw InputError("analytic:closed covers 2 and 3 links; the arm has " + std::to_string(arm.dof()));
@@ -80,10 +84,12 @@ class AnalyticEngine final : public Engine {
     switch (integrator_) {
       case Integrator::euler:
         i.integrator = "semi-implicit Euler";
+        i.matched_integrator = "euler";
         i.integrator_order = 1;
         break;
       case Integrator::rk4:
         i.integrator = "classic RK4";
+        i.matched_integrator = "rk4";
         i.integrator_order = 4;
         break;
       case Integrator::rkf78:
@@ -127,7 +133,9 @@ class AnalyticEngine final : public Engine {
     switch (integrator_) {
       case Integrator::euler: analytic::semi_implicit_euler_step(f, q_, qd_, dt()); break;
       case Integrator::rk4: analytic::rk4_step(f, q_, qd_, dt()); break;
-      case Integrator::rkf78: analytic::adaptive_rkf78(f, q_, qd_, dt(), abs_tol_, rel_tol_); break;
+      case Integrator::rkf78:
+        analytic::adaptive_rkf78(f, q_, qd_, dt(), abs_tol_, rel_tol_, dt() / substeps_);
+        break;
     }
     if (!q_.allFinite() || !qd_.allFinite()) throw EngineError("analytic: the state diverged");
   }
@@ -203,6 +211,7 @@ class AnalyticEngine final : public Engine {
   Formulation formulation_ = Formulation::lagrange;
   Integrator integrator_ = Integrator::rkf78;
   double abs_tol_ = kDefaultTolerance, rel_tol_ = kDefaultTolerance;
+  int substeps_ = 1;
   Vector q_, qd_;
 };
 

@@ -79,6 +79,11 @@ class MujocoEngine final : public Engine {
     i.coordinates = "reduced";
     i.integrator = variant_.description;
     i.integrator_order = variant_.order;
+    // MuJoCo's Euler integrates joint damping implicitly ((M + h D) qdd = ...),
+    // which analytic:euler does not: matched only for an undamped arm.
+    // Its RK4 treats damping like any other force, as analytic:rk4 does.
+    if (variant_.variant == std::string("rk4")) i.matched_integrator = "rk4";
+    if (variant_.variant == std::string("euler") && !arm().has_damping()) i.matched_integrator = "euler";
     const auto& g = arm().gravity;
     i.settings = {
         {"integrator", variant_.mjcf, "Euler", "from the engine variant"},

@@ -84,6 +84,11 @@ struct EngineInfo {
   std::string coordinates;   // "reduced" or "maximal"
   std::string integrator;    // e.g. "semi-implicit Euler"
   int integrator_order = 0;  // expected global order of the stepper (1, 4, ...)
+  // The analytic integrator that reproduces this engine's stepper exactly
+  // ("euler": semi-implicit Euler, "rk4": classic RK4), or empty when none
+  // does (velocity-level constraint solvers, implicit schemes). The harness
+  // uses it to compare like with like (integrator_matched).
+  std::string matched_integrator;
   std::vector<Setting> settings;
   std::string id() const { return name + ":" + variant; }
 };
@@ -271,7 +276,7 @@ class Plugin {
 };
 
 // Bump when anything above changes layout or meaning.
-inline constexpr int kPluginAbiVersion = 1;
+inline constexpr int kPluginAbiVersion = 2;
 
 }  // namespace crossdyn
 

@@ -1,5 +1,6 @@
 #include "analytic/integrators.hpp"
 
+#include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <vector>
 
@@ -24,7 +25,7 @@ void rk4_step(const Acceleration& f, Eigen::VectorXd& q, Eigen::VectorXd& qd, do
 }
 
 long adaptive_rkf78(const Acceleration& f, Eigen::VectorXd& q, Eigen::VectorXd& qd, double h, double abs_tol,
-                    double rel_tol) {
+                    double rel_tol, double max_step) {
   namespace odeint = boost::numeric::odeint;
   using State = std::vector<double>;
   const Eigen::Index n = q.size();
@@ -38,8 +39,10 @@ long adaptive_rkf78(const Acceleration& f, Eigen::VectorXd& q, Eigen::VectorXd& 
     Eigen::Map<Eigen::VectorXd>(ds.data(), n) = sv;
     Eigen::Map<Eigen::VectorXd>(ds.data() + n, n) = f(sq, sv);
   };
-  auto stepper = odeint::make_controlled(abs_tol, rel_tol, odeint::runge_kutta_fehlberg78<State>());
-  odeint::integrate_adaptive(stepper, rhs, x, 0.0, h, h);
+  const double first = max_step > 0.0 ? std::min(h, max_step) : h;
+  auto stepper = odeint::make_controlled(abs_tol, rel_tol, max_step > 0.0 ? max_step : h,
+                                         odeint::runge_kutta_fehlberg78<State>());
+  odeint::integrate_adaptive(stepper, rhs, x, 0.0, h, first);
   q = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
   qd = Eigen::Map<const Eigen::VectorXd>(x.data() + n, n);
   return evaluations;

@@ -23,8 +23,9 @@ void rk4_step(const Acceleration& f, Eigen::VectorXd& q, Eigen::VectorXd& qd, do
 
 // Adaptive Runge–Kutta–Fehlberg 7(8) (Boost.Odeint) from t to t + h, with
 // per-step error control |err_i| ≤ abs_tol + rel_tol |x_i|.
-// Returns the number of right-hand-side evaluations it took.
+// Steps never exceed max_step (0: no limit). Returns the number of
+// right-hand-side evaluations it took.
 long adaptive_rkf78(const Acceleration& f, Eigen::VectorXd& q, Eigen::VectorXd& qd, double h, double abs_tol,
-                    double rel_tol);
+                    double rel_tol, double max_step = 0.0);
 
 }  // namespace crossdyn::analytic
