@@ -36,15 +36,26 @@ target_link_libraries(crossdyn_analytic PUBLIC crossdyn_interface PRIVATE Boost:
 # Everything the CLI needs above the model: CSV, plugin registry.
 add_library(crossdyn_core STATIC
   io/csv.cpp
-  engine/registry.cpp)
+  io/files.cpp
+  engine/registry.cpp
+  results/engine_json.cpp
+  results/junit.cpp
+  harness/suite.cpp
+  harness/trajectory.cpp
+  harness/metrics.cpp
+  harness/jobs.cpp
+  harness/scenarios.cpp
+  harness/run_suite.cpp)
 target_include_directories(crossdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crossdyn_core PUBLIC crossdyn_model crossdyn_analytic ${CMAKE_DL_LIBS}
-                                    PRIVATE crossdyn_warnings)
+target_link_libraries(crossdyn_core PUBLIC crossdyn_model crossdyn_analytic nlohmann_json::nlohmann_json
+                                           ${CMAKE_DL_LIBS}
+                                    PRIVATE yaml-cpp Boost::headers crossdyn_warnings)
 
 add_executable(crossdyn
   cli/main.cpp
   cli/engine_args.cpp
   cli/commands_dynamics.cpp
-  cli/commands_info.cpp)
+  cli/commands_info.cpp
+  cli/commands_validate.cpp)
 target_link_libraries(crossdyn PRIVATE crossdyn_core CLI11::CLI11 nlohmann_json::nlohmann_json
                                        crossdyn_warnings)

@@ -12,6 +12,10 @@ void add_forward(CLI::App& app);
 void add_simulate(CLI::App& app);
 void add_engines(CLI::App& app);
 void add_export(CLI::App& app);
+void add_validate(CLI::App& app);
+
+// The command line as typed, for the results' provenance block.
+extern std::string g_command_line;
 
 // Set by a subcommand that wants a non-zero exit without an error (validate).
 inline int g_exit_status = 0;

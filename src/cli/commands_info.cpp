@@ -6,17 +6,12 @@
 #include "cli/engine_args.hpp"
 #include "engine/registry.hpp"
 #include "model/model_file.hpp"
+#include "results/engine_json.hpp"
 
 namespace crossdyn::cli {
 namespace {
 
 using nlohmann::ordered_json;
-
-ordered_json capability_json(const Capability& c) {
-  ordered_json j{{"support", to_string(c.support)}};
-  if (!c.how.empty()) j["how"] = c.how;
-  return j;
-}
 
 // Everything `crossdyn engines` reports, read from engines built on the
 // default arm (info and capabilities are what the adapter itself says).
@@ -41,28 +36,10 @@ ordered_json describe_engines() {
           engine = e.plugin->create(e.entry.name, arm, config);
           jv["probed_on"] = "first two links of the default arm";
         }
-        const EngineInfo info = engine->info();
-        const Capabilities caps = engine->capabilities();
-        jv["library"] = info.library;
-        jv["version"] = info.version;
-        jv["precision"] = info.precision;
-        jv["coordinates"] = info.coordinates;
-        jv["integrator"] = info.integrator;
-        jv["integrator_order"] = info.integrator_order;
-        jv["capabilities"] = {{"inverse_dynamics", capability_json(caps.inverse_dynamics)},
-                              {"forward_dynamics", capability_json(caps.forward_dynamics)},
-                              {"mass_matrix", capability_json(caps.mass_matrix)},
-                              {"bias", capability_json(caps.bias)},
-                              {"energy", capability_json(caps.energy)},
-                              {"joint_separation", capability_json(caps.joint_separation)}};
-        ordered_json settings = ordered_json::array();
-        for (const Setting& s : info.settings)
-          settings.push_back({{"name", s.name},
-                              {"value", s.value},
-                              {"engine_default", s.engine_default},
-                              {"overridden", s.overridden()},
-                              {"note", s.note}});
-        jv["settings"] = settings;
+        const ordered_json info = results::to_json(engine->info());
+        for (auto it = info.begin(); it != info.end(); ++it)
+          if (it.key() != "id") jv[it.key()] = it.value();
+        jv["capabilities"] = results::to_json(engine->capabilities());
       } catch (const std::exception& ex) {
         jv["error"] = ex.what();
       }

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   crossdyn::cli::add_forward(app);
   crossdyn::cli::add_simulate(app);
   crossdyn::cli::add_export(app);
+  crossdyn::cli::add_validate(app);
+  for (int i = 0; i < argc; ++i) crossdyn::cli::g_command_line += (i ? " " : "") + std::string(argv[i]);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

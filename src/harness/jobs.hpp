@@ -1,0 +1,33 @@
+// Runs jobs in parallel, each in its own forked process, so that an engine
+// that crashes, aborts, exits or hangs takes only its own job with it.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace crossdyn::harness {
+
+struct Job {
+  std::string label;                 // for progress and messages
+  std::function<std::string()> run;  // runs in the child; its result crosses a pipe
+};
+
+struct JobOutcome {
+  enum class Status { ok, error, crashed, timed_out };
+  Status status = Status::ok;
+  std::string output;  // what run() returned (ok)
+  std::string reason;  // the exception message, the signal, the exit status or the timeout
+  double wall_seconds = 0.0;
+};
+
+const char* to_string(JobOutcome::Status s);
+
+// At most `parallel` children at once; a child still running `timeout`
+// seconds after it started is killed. `progress` (may be empty) is called in
+// the parent after each job ends.
+std::vector<JobOutcome> run_isolated(
+    const std::vector<Job>& jobs, int parallel, double timeout,
+    const std::function<void(std::size_t done, std::size_t total)>& progress);
+
+}  // namespace crossdyn::harness

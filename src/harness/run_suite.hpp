@@ -1,0 +1,27 @@
+// Runs a whole suite: engines described, references computed, every
+// engine x scenario job run in isolation and in parallel, and the suite's
+// thresholds turned into checks. Returns the results document
+// (docs/results-format.md) that validate and report both read.
+#pragma once
+
+#include <string>
+
+#include "harness/scenarios.hpp"
+#include "harness/suite.hpp"
+
+namespace crossdyn::harness {
+
+struct RunOptions {
+  int jobs = 0;              // 0: the suite's setting, else one per core
+  bool progress = false;     // a progress line on stderr
+  std::string command_line;  // for the provenance block
+};
+
+Json run_suite(const Suite& suite, const RunOptions& options);
+
+// Check statuses: pass, fail, skip (capability not offered, engine not
+// built), unresolved (the engine's error is within the reference's own).
+// Exit status of validate: 1 if any check failed.
+bool any_failed(const Json& results);
+
+}  // namespace crossdyn::harness
