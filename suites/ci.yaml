@@ -1,44 +1,142 @@
+# crossdyn's CI suite: every engine this project builds, every scenario
+# type, on the default 3-link arm; finishes in seconds on 2 cores.
+#
+# Threshold policy (docs/metrics.md): a bound is either
+#  - round-off: a figure that only floating-point rounding sets, bounded at
+#    about 100x the value measured (so a real modelling error, >= 1e-6,
+#    cannot hide under it), or
+#  - truncation: a figure set by the integrator's order at this dt, bounded
+#    at 2-3x the value measured (deterministic, so the margin only has to
+#    absorb round-off and library-version noise; a 2x regression fails).
+# "measured" figures are from `crossdyn validate suites/ci.yaml` on
+# 2026-12-13 (MuJoCo 2.2.2, Bullet 3.24, ODE 0.16.2).
 name: ci
 model: ../models/arm3.yaml
+timeout: 120          # s per engine x scenario job; the slowest takes ~2 s
 engines:
-  - analytic:lagrange
-  - analytic:rnea
-  - analytic:euler
+  - analytic:rnea     # independent Newton-Euler formulation of the reference
+  - analytic:euler    # the analytic model stepped with the engines' schemes
   - analytic:rk4
   - mujoco:euler
   - mujoco:rk4
   - mujoco:implicit
   - bullet:euler
   - bullet:rk4
-  - bullet-f32:euler
-  - bullet-rigid
+  - bullet-f32:euler  # single-precision Bullet, its own plugin
+  - bullet-rigid      # btRigidBody + btHingeConstraint, maximal coordinates
   - ode:step
   - ode:quickstep
-timeout: 120
+
 scenarios:
   - name: inverse_dynamics
     type: inverse_dynamics
     states: 50
     seed: 1
+    thresholds:
+      # Round-off: measured <= 1.9e-15 relative for every float64 engine
+      # (1.4e-15 Bullet, derived from n + 1 forward solves); the contract's
+      # bar is 1e-12. float32 Bullet measured 7.9e-7: bound 1e-5.
+      torque_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
+      mass_matrix_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
+      bias_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
+      gravity_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
+      coriolis_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
+
   - name: free_swing
     type: free_swing
     q0: [0.3, -0.2, 0.1]
     dt: 1.0e-4
     duration: 2.0
     sample_interval: 0.01
+    thresholds:
+      # RK4: measured 1.25e-12 rad, at the reference's own error (1.1e-12,
+      # round-off amplified by the chaotic arm): bound 1e-10 (issue bar).
+      # Euler variants: first-order truncation, measured 4.5e-3 (euler) and
+      # 5.0e-3 (implicit): bound 1e-2. Maximal coordinates (ODE, Bullet
+      # rigid), measured 7.7e-4: bound 2e-3.
+      trajectory_max_error:
+        default: 1.0e-2
+        analytic:rk4: 1.0e-10
+        mujoco:rk4: 1.0e-10
+        bullet:rk4: 1.0e-10
+        analytic:rnea: 1.0e-10
+        ode: 2.0e-3
+        bullet-rigid: 2.0e-3
+      # |E - E0| / energy_scale. RK4 and rnea: round-off, measured 3.4e-14:
+      # bound 1e-11. Euler variants measured 1.3e-3: 3e-3. Maximal
+      # coordinates measured 1.5e-4: 4e-4.
+      energy_drift_max:
+        default: 3.0e-3
+        analytic:rk4: 1.0e-11
+        mujoco:rk4: 1.0e-11
+        bullet:rk4: 1.0e-11
+        analytic:rnea: 1.0e-11
+        ode: 4.0e-4
+        bullet-rigid: 4.0e-4
+      # metres, maximal-coordinate engines only (the others cannot
+      # separate); measured 2.8e-6 (Bullet rigid), 2.5e-6 (ODE): bound 1e-5.
+      joint_separation_max: {ode: 1.0e-5, bullet-rigid: 1.0e-5}
+
   - name: driven
     type: driven
     q0: [0.0, 0.5, -0.5]
     dt: 1.0e-4
     duration: 1.0
-    torque_amplitude: [20.0, 8.0, 3.0]
-    torque_frequency: [0.7, 1.3, 2.1]
+    torque_amplitude: [20.0, 8.0, 3.0]   # N·m
+    torque_frequency: [0.7, 1.3, 2.1]    # Hz
+    thresholds:
+      # RK4 measured 3.9e-12 rad (reference's own error 7.9e-14): 1e-10.
+      # Euler variants 6.3e-3, implicit 3.1e-3: 1.5e-2. Maximal 2.6e-3: 6e-3.
+      trajectory_max_error:
+        default: 1.5e-2
+        analytic:rk4: 1.0e-10
+        mujoco:rk4: 1.0e-10
+        bullet:rk4: 1.0e-10
+        analytic:rnea: 1.0e-10
+        ode: 6.0e-3
+        bullet-rigid: 6.0e-3
+      # |E - E0 - W| / energy_scale, W the work of the held torques.
+      # RK4 measured 7.6e-13: 1e-10. Euler 2.8e-3, implicit 2.2e-3: 6e-3.
+      # Maximal 2.75e-4: 6e-4.
+      work_energy_residual_max:
+        default: 6.0e-3
+        analytic:rk4: 1.0e-10
+        mujoco:rk4: 1.0e-10
+        bullet:rk4: 1.0e-10
+        analytic:rnea: 1.0e-10
+        ode: 6.0e-4
+        bullet-rigid: 6.0e-4
+      joint_separation_max: {ode: 5.0e-5, bullet-rigid: 5.0e-5}   # m; measured 1.4e-5
+
   - name: zero_gravity_spin
     type: zero_gravity_spin
     q0: [0.0, 0.4, -0.3]
     qd0: [1.0, -0.5, 2.0]
     dt: 1.0e-4
     duration: 2.0
+    thresholds:
+      # Without gravity the scale is the initial kinetic energy. RK4 and rnea:
+      # round-off, measured 3.2e-14: 1e-11. Euler variants 7.2e-5 (f32),
+      # 6.7e-5: 2e-4. Maximal 1.2e-7: 1e-6.
+      energy_drift_max:
+        default: 2.0e-4
+        analytic:rk4: 1.0e-11
+        mujoco:rk4: 1.0e-11
+        bullet:rk4: 1.0e-11
+        analytic:rnea: 1.0e-11
+        ode: 1.0e-6
+        bullet-rigid: 1.0e-6
+      # |L - L0| / |L0| about the base. RK4 1.6e-14: 1e-11. Euler variants
+      # 4.9e-5: 1.5e-4. Maximal 8.8e-6: 3e-5.
+      momentum_drift_max:
+        default: 1.5e-4
+        analytic:rk4: 1.0e-11
+        mujoco:rk4: 1.0e-11
+        bullet:rk4: 1.0e-11
+        analytic:rnea: 1.0e-11
+        ode: 3.0e-5
+        bullet-rigid: 3.0e-5
+
   - name: timestep_sweep
     type: timestep_sweep
     base: free_swing
@@ -46,9 +144,24 @@ scenarios:
     dts: [4.0e-3, 2.0e-3, 1.0e-3, 5.0e-4]
     duration: 0.5
     sample_interval: 0.02
+    engines: [analytic:euler, analytic:rk4, mujoco:euler, mujoco:rk4, mujoco:implicit, bullet:euler,
+              bullet:rk4, bullet-f32:euler, bullet-rigid, ode:step, ode:quickstep]
+    thresholds:
+      # |fitted order - expected order| from the log-log fit over the dts:
+      # measured <= 0.018 (Bullet rigid 0.982, ODE 0.986, RK4 4.004): 0.15
+      # fails an engine whose order is off by a sixth.
+      convergence_order_error: 0.15
+
   - name: integrator_matched
     type: integrator_matched
     base: free_swing
     q0: [0.3, -0.2, 0.1]
     dt: 1.0e-4
     duration: 1.0
+    thresholds:
+      # Same scheme, same dt: only round-off separates engine and model.
+      # Measured 5.9e-15 rad (Bullet), 4.1e-15 (MuJoCo): 1e-12. Single
+      # precision measured 2.5e-6: 2e-5. Engines without a matching scheme
+      # (implicit, velocity-level solvers) are skipped with that reason.
+      matched_trajectory_max_error: {default: 1.0e-12, bullet-f32: 2.0e-5}
+      matched_energy_max: {default: 1.0e-12, bullet-f32: 2.0e-5}

@@ -38,3 +38,24 @@ foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(conformance_tests crossdyn-${adapter})
 endforeach()
 gtest_discover_tests(conformance_tests TEST_PREFIX "conformance." DISCOVERY_TIMEOUT 60)
+
+# The harness: suite files, metrics, isolated jobs, and validate end to end.
+add_library(crossdyn-crashy MODULE harness/crashy_plugin.cpp)
+target_link_libraries(crossdyn-crashy PRIVATE crossdyn_interface)
+set_target_properties(crossdyn-crashy PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins
+                                                 CXX_VISIBILITY_PRESET hidden)
+add_executable(harness_tests
+  harness/test_jobs.cpp
+  harness/test_suite_file.cpp
+  harness/test_metrics.cpp
+  harness/test_validate_cli.cpp)
+target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(harness_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}
+                                                 CROSSDYN_EXE="$<TARGET_FILE:crossdyn>"
+                                                 CROSSDYN_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
+target_link_libraries(harness_tests PRIVATE crossdyn_core GTest::gmock GTest::gtest_main crossdyn_warnings)
+add_dependencies(harness_tests crossdyn crossdyn-crashy)
+foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
+  add_dependencies(harness_tests crossdyn-${adapter})
+endforeach()
+gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -149,14 +149,15 @@ Suite load_suite(const std::string& path) {
     const YAML::Node e = engines[i];
     const std::string where = "engines[" + std::to_string(i) + "]";
     EngineSpec spec;
-    YAML::Node id_node = e;
+    // (yaml-cpp nodes are references: assigning one would overwrite `e`.)
+    YAML::Node id_node;
+    id_node.reset(e);
     if (e.IsMap()) {
       r.keys(e, where, {"id", "options", "label"});
       if (!e["id"]) r.fail(e, where + ".id", "missing");
-      id_node = e["id"];
-      if (const YAML::Node o = e["options"]) {
-        r.keys(o, where + ".options", {});  // validated below, by the engine
-      }
+      id_node.reset(e["id"]);
+      if (e["options"] && !e["options"].IsMap())
+        r.fail(e["options"], where + ".options", "must map option names to values");
     }
     const std::string text = r.text(id_node, where);
     EngineId id;

@@ -81,7 +81,7 @@ void write_junit(const Json& results, std::ostream& out) {
 
 void write_table(const Json& results, std::ostream& out) {
   char line[512];
-  std::snprintf(line, sizeof line, "%-28s %-20s %-30s %-11s %-11s %s\n", "engine", "scenario", "check",
+  std::snprintf(line, sizeof line, "%-32s %-20s %-30s %-11s %-11s %s\n", "engine", "scenario", "check",
                 "measured", "threshold", "status");
   out << line;
   for (const auto& c : results["checks"]) {
@@ -89,7 +89,7 @@ void write_table(const Json& results, std::ostream& out) {
     std::string status = c["status"];
     if (status == "fail") status = "FAIL";
     const std::string reason = c["reason"];
-    std::snprintf(line, sizeof line, "%-28s %-20s %-30s %-11s %-11s %s%s\n",
+    std::snprintf(line, sizeof line, "%-32s %-20s %-30s %-11s %-11s %s%s\n",
                   c["engine"].get<std::string>().c_str(), c["scenario"].get<std::string>().c_str(),
                   c["metric"].get<std::string>().c_str(), short_number(c["measured"]).c_str(),
                   short_number(c["threshold"]).c_str(), status.c_str(),

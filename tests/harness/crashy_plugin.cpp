@@ -1,0 +1,74 @@
+// A deliberately misbehaving engine plugin for the harness's isolation
+// tests: on its first step it aborts, dereferences null, calls exit(),
+// hangs, or throws, by variant. Never installed; tests load it through
+// CROSSDYN_PLUGIN_PATH.
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include "crossdyn/engine.hpp"
+
+namespace {
+
+using crossdyn::Arm;
+using crossdyn::EngineConfig;
+using Vector = Eigen::VectorXd;
+
+class CrashyEngine final : public crossdyn::Engine {
+ public:
+  CrashyEngine(const Arm& arm, const EngineConfig& config) : Engine(arm, config), variant_(config.variant) {
+    q_ = qd_ = Vector::Zero(arm.dof());
+  }
+  crossdyn::EngineInfo info() const override {
+    crossdyn::EngineInfo i;
+    i.name = "crashy";
+    i.variant = variant_;
+    i.library = "test plugin";
+    i.version = "0";
+    i.precision = "float64";
+    i.coordinates = "reduced";
+    i.integrator = "none";
+    i.integrator_order = 1;
+    return i;
+  }
+  crossdyn::Capabilities capabilities() const override {
+    crossdyn::Capabilities c;
+    c.inverse_dynamics = c.forward_dynamics = c.mass_matrix = c.bias = c.energy =
+        c.joint_separation = {crossdyn::Support::none, "test plugin"};
+    return c;
+  }
+
+ protected:
+  void do_set_state(const Vector& q, const Vector& qd) override { q_ = q, qd_ = qd; }
+  Vector do_q() const override { return q_; }
+  Vector do_qd() const override { return qd_; }
+  void do_step(const Vector&) override {
+    if (variant_ == "abort") std::abort();
+    if (variant_ == "segv") {
+      volatile int* p = nullptr;
+      *p = 1;
+    }
+    if (variant_ == "exit") std::exit(3);
+    if (variant_ == "hang") std::this_thread::sleep_for(std::chrono::hours(1));
+    if (variant_ == "throw") throw crossdyn::EngineError("crashy: thrown on purpose");
+  }
+
+ private:
+  std::string variant_;
+  Vector q_, qd_;
+};
+
+class CrashyPlugin final : public crossdyn::Plugin {
+ public:
+  std::vector<crossdyn::EngineEntry> engines() const override {
+    return {{"crashy", "abort", {"abort", "segv", "exit", "hang", "throw"}, "misbehaves on purpose (tests)"}};
+  }
+  std::unique_ptr<crossdyn::Engine> create(const std::string&, const Arm& arm,
+                                           const EngineConfig& config) const override {
+    return std::make_unique<CrashyEngine>(arm, config);
+  }
+};
+
+}  // namespace
+
+CROSSDYN_DEFINE_PLUGIN(CrashyPlugin)

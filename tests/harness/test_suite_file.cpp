@@ -1,0 +1,109 @@
+// Suite files: bad input gets one clear error naming the file, line and
+// field; thresholds resolve by label, id, engine name, default.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "crossdyn/engine.hpp"
+#include "harness/suite.hpp"
+
+namespace crossdyn::harness {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+const std::string kGood = R"(name: t
+model: MODEL
+engines:
+  - analytic:rk4
+  - {id: analytic:euler, options: {integrator: rk4}, label: euler-as-rk4}
+scenarios:
+  - name: swing
+    type: free_swing
+    q0: [0.1, 0.2, 0.3]
+    dt: 1.0e-3
+    thresholds:
+      trajectory_max_error: {default: 1.0e-3, analytic: 1.0e-6, euler-as-rk4: 2.0e-6}
+)";
+
+class SuiteFile : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("crossdyn-suite-" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string write(std::string text) {
+    const std::string model = std::string(CROSSDYN_SOURCE_DIR) + "/models/arm3.yaml";
+    text.replace(text.find("MODEL"), 5, model);
+    const fs::path p = dir / "s.yaml";
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string error_of(const std::string& text) {
+    try {
+      load_suite(write(text));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+  std::string good_with(const std::string& from, const std::string& to) {
+    std::string s = kGood;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  }
+};
+
+TEST_F(SuiteFile, LoadsAndResolvesThresholds) {
+  const Suite s = load_suite(write(kGood));
+  ASSERT_EQ(s.engines.size(), 2u);
+  EXPECT_EQ(s.engines[1].label, "euler-as-rk4");
+  EXPECT_EQ(s.engines[1].options.at("integrator"), "rk4");
+  EXPECT_EQ(s.fingerprint.size(), 40u);
+  const ScenarioSpec& sc = s.scenarios[0];
+  EXPECT_EQ(*threshold_for(sc, "trajectory_max_error", s.engines[0]), 1e-6);  // by engine name
+  EXPECT_EQ(*threshold_for(sc, "trajectory_max_error", s.engines[1]), 2e-6);  // by label
+  EXPECT_FALSE(threshold_for(sc, "energy_drift_max", s.engines[0]));
+}
+
+TEST_F(SuiteFile, UnknownKeyNamesTheLine) {
+  EXPECT_THAT(error_of(good_with("    dt: 1.0e-3", "    dtt: 1.0e-3")),
+              HasSubstr("s.yaml:10: scenarios[0].dtt: unknown key"));
+}
+TEST_F(SuiteFile, UnknownEngine) {
+  EXPECT_THAT(error_of(good_with("analytic:rk4", "analytik:rk4")),
+              HasSubstr("s.yaml:4: engines[0]: unknown engine 'analytik'"));
+}
+TEST_F(SuiteFile, UnknownVariant) {
+  EXPECT_THAT(error_of(good_with("analytic:rk4", "analytic:rk5")),
+              HasSubstr("s.yaml:4: engines[0]: engine 'analytic' has no variant 'rk5'"));
+}
+TEST_F(SuiteFile, UnknownMetric) {
+  EXPECT_THAT(
+      error_of(good_with("trajectory_max_error", "trajectory_error")),
+      HasSubstr("s.yaml:12: scenarios.swing.thresholds.trajectory_error: not a metric of free_swing"));
+}
+TEST_F(SuiteFile, WrongVectorLength) {
+  EXPECT_THAT(error_of(good_with("[0.1, 0.2, 0.3]", "[0.1, 0.2]")),
+              HasSubstr("s.yaml:9: scenarios.swing.q0: 2 values, the arm has 3 joints"));
+}
+TEST_F(SuiteFile, NonPositiveStep) {
+  EXPECT_THAT(error_of(good_with("dt: 1.0e-3", "dt: 0")),
+              HasSubstr("s.yaml:10: scenarios.swing.dt: must be > 0"));
+}
+TEST_F(SuiteFile, UnknownScenarioType) {
+  EXPECT_THAT(error_of(good_with("type: free_swing", "type: free_fall")),
+              HasSubstr("s.yaml:8: scenarios[0].type: unknown scenario type 'free_fall'"));
+}
+TEST_F(SuiteFile, DuplicateEngine) {
+  EXPECT_THAT(error_of(good_with("label: euler-as-rk4", "label: analytic:rk4")), HasSubstr("listed twice"));
+}
+TEST_F(SuiteFile, MissingModel) {
+  EXPECT_THAT(error_of(good_with("model: ", "modl: ")), HasSubstr("s.yaml:2: modl: unknown key"));
+}
+TEST_F(SuiteFile, UnreadableFile) { EXPECT_THROW(load_suite("/nonexistent/suite.yaml"), InputError); }
+
+}  // namespace
+}  // namespace crossdyn::harness

@@ -1,0 +1,101 @@
+// crossdyn validate end to end: the CI suite passes and writes JUnit with a
+// testcase per engine x check; the handout suite fails and names the wrong
+// terms; a crashing, hanging or exiting engine fails alone.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "support/run_command.hpp"
+
+namespace crossdyn::testing {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+const std::string kSrc = CROSSDYN_SOURCE_DIR;
+
+class Validate : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("crossdyn-validate-" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+};
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+TEST_F(Validate, CiSuitePassesAndWritesJunit) {
+  const std::string junit = (dir / "junit.xml").string();
+  const CommandResult r =
+      run_crossdyn("validate " + kSrc + "/suites/ci.yaml --out " + dir.string() + " --junit " + junit);
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  ASSERT_TRUE(fs::exists(dir / "results.json"));
+  const auto results = nlohmann::json::parse(slurp((dir / "results.json").string()));
+  const std::string xml = slurp(junit);
+  EXPECT_EQ(count(xml, "<testcase "), static_cast<int>(results["checks"].size()));
+  EXPECT_EQ(count(xml, "<failure"), 0);
+  // At least one testcase per engine x scenario it runs ("completed").
+  for (const auto& e : results["engines"]) {
+    EXPECT_TRUE(e["available"].get<bool>()) << e["label"] << ": " << e.value("reason", "");
+    EXPECT_GE(count(xml, "classname=\"crossdyn." + e["label"].get<std::string>() + "\""), 5) << e["label"];
+  }
+  // Convergence orders measured: ~1 for Euler variants and ODE, ~4 for RK4.
+  for (const auto& s : results["scenarios"]) {
+    if (s["name"] != "timestep_sweep") continue;
+    for (const auto& run : s["runs"]) {
+      const std::string e = run["engine"];
+      const double order = run["metrics"]["convergence_order"];
+      const double expected = e.find("rk4") != std::string::npos ? 4.0 : 1.0;
+      EXPECT_NEAR(order, expected, 0.15) << e;
+    }
+  }
+}
+
+TEST_F(Validate, HandoutSuiteFailsOnTheWrongTermsOnly) {
+  const CommandResult r = run_crossdyn("validate " + kSrc + "/suites/handout.yaml");
+  EXPECT_EQ(r.status, 1) << r.err;
+  auto row = [&](const std::string& engine, const std::string& check) {
+    const std::regex re(engine + " +inverse_dynamics +" + check + " +\\S+ +\\S+ +(\\S+)");
+    std::smatch m;
+    return std::regex_search(r.out, m, re) ? m[1].str() : std::string("(missing)");
+  };
+  EXPECT_EQ(row("analytic:handout", "mass_matrix_max_rel"), "FAIL");
+  EXPECT_EQ(row("analytic:handout", "coriolis_max_rel"), "FAIL");
+  EXPECT_EQ(row("analytic:handout", "bias_max_rel"), "FAIL");
+  EXPECT_EQ(row("analytic:handout", "gravity_max_rel"), "pass");
+  for (const char* check : {"torque_max_rel", "mass_matrix_max_rel", "bias_max_rel", "coriolis_max_rel"}) {
+    EXPECT_EQ(row("analytic:closed", check), "pass") << check;
+    EXPECT_EQ(row("analytic:rnea", check), "pass") << check;
+  }
+}
+
+TEST_F(Validate, ACrashingEngineFailsAloneWithItsReason) {
+  ::setenv("CROSSDYN_PLUGIN_PATH", CROSSDYN_TEST_PLUGIN_DIR, 1);
+  const CommandResult r =
+      run_crossdyn("validate " + kSrc + "/tests/harness/data/crashy.yaml --out " + dir.string());
+  ::unsetenv("CROSSDYN_PLUGIN_PATH");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("crashed: killed by signal 6"));
+  EXPECT_THAT(r.out, HasSubstr("crashed: killed by signal 11"));
+  EXPECT_THAT(r.out, HasSubstr("crashed: exited with status 3"));
+  EXPECT_THAT(r.out, HasSubstr("timeout: timed out after 3 s"));
+  EXPECT_THAT(r.out, HasSubstr("error: crashy: thrown on purpose"));
+  const std::regex ok("analytic:rk4 +free_swing +trajectory_max_error +\\S+ +1e-08 +pass");
+  EXPECT_TRUE(std::regex_search(r.out, ok)) << r.out;
+}
+
+TEST_F(Validate, BadSuiteExitsTwoNamingTheFile) {
+  const CommandResult r = run_crossdyn("validate /nonexistent/suite.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("/nonexistent/suite.yaml: cannot open suite file"));
+}
+
+}  // namespace
+}  // namespace crossdyn::testing
