@@ -49,7 +49,12 @@ const VariantInfo& find_variant(const std::string& name) {
 
 std::string join_damping(const Arm& arm) {
   std::string s;
-  for (const Link& l : arm.links) s += (s.empty() ? "" : " ") + format_exact(l.damping);
+  for (const Link& l : arm.links) {
+    // Appended piece by piece: `const char* + std::string` here trips GCC
+    // 12's -Wrestrict false positive at -O3.
+    if (!s.empty()) s += ' ';
+    s += format_exact(l.damping);
+  }
   return s;
 }
 
