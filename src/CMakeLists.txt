@@ -51,11 +51,28 @@ target_link_libraries(crossdyn_core PUBLIC crossdyn_model crossdyn_analytic nloh
                                            ${CMAKE_DL_LIBS}
                                     PRIVATE yaml-cpp Boost::headers crossdyn_warnings)
 
+# report/: tables and plots from a results document (gnuplot draws the plots
+# at run time). Knows the results format only, never an engine or the harness.
+add_library(crossdyn_report STATIC
+  report/format.cpp
+  report/plots.cpp
+  report/gnuplot.cpp
+  report/figures.cpp
+  report/content.cpp
+  report/html.cpp
+  report/markdown.cpp
+  report/report.cpp)
+target_include_directories(crossdyn_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# crossdyn_core for io::write_file_atomic only.
+target_link_libraries(crossdyn_report PUBLIC crossdyn_interface nlohmann_json::nlohmann_json
+                                      PRIVATE crossdyn_core crossdyn_warnings)
+
 add_executable(crossdyn
   cli/main.cpp
   cli/engine_args.cpp
   cli/commands_dynamics.cpp
   cli/commands_info.cpp
-  cli/commands_validate.cpp)
-target_link_libraries(crossdyn PRIVATE crossdyn_core CLI11::CLI11 nlohmann_json::nlohmann_json
+  cli/commands_validate.cpp
+  cli/commands_report.cpp)
+target_link_libraries(crossdyn PRIVATE crossdyn_core crossdyn_report CLI11::CLI11 nlohmann_json::nlohmann_json
                                        crossdyn_warnings)

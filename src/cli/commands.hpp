@@ -13,6 +13,7 @@ void add_simulate(CLI::App& app);
 void add_engines(CLI::App& app);
 void add_export(CLI::App& app);
 void add_validate(CLI::App& app);
+void add_report(CLI::App& app);
 
 // The command line as typed, for the results' provenance block.
 extern std::string g_command_line;

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   crossdyn::cli::add_simulate(app);
   crossdyn::cli::add_export(app);
   crossdyn::cli::add_validate(app);
+  crossdyn::cli::add_report(app);
   for (int i = 0; i < argc; ++i) crossdyn::cli::g_command_line += (i ? " " : "") + std::string(argv[i]);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,28 @@
+// Small text helpers shared by the report's writers.
+#pragma once
+
+#include <string>
+
+#include "results/engine_json.hpp"
+
+namespace crossdyn::report {
+
+using results::Json;
+
+// A number for a table: 3 significant digits ("1.23e-05"); "—" for null.
+std::string short_number(const Json& v);
+std::string short_number(double v);
+// A number that reads back exactly (17 significant digits), "nan" if not finite.
+std::string exact_number(double v);
+// A JSON value as one line of text: strings bare, numbers short, arrays "[a, b]".
+std::string brief(const Json& v);
+// A name safe in a file name: [A-Za-z0-9._-], everything else '_'.
+std::string file_stem(const std::string& name);
+// A string as a gnuplot single-quoted literal ('' for ', newlines dropped).
+std::string gnuplot_quote(const std::string& s);
+// A CSV field, quoted if it holds a comma, quote or newline.
+std::string csv_field(const std::string& s);
+std::string base64(const std::string& bytes);
+std::string html_escape(const std::string& s);
+
+}  // namespace crossdyn::report

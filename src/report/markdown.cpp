@@ -1,0 +1,88 @@
+// report.md: GitHub-flavoured Markdown, images and data beside it by
+// relative path, so it renders on a code-hosting site.
+#include <sstream>
+
+#include "report/document.hpp"
+
+namespace crossdyn::report {
+namespace {
+
+// Text safe in a Markdown paragraph or table cell.
+std::string md_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '|': o += "\\|"; break;
+      case '*': o += "\\*"; break;
+      case '\\': o += "\\\\"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '`': o += "\\`"; break;
+      case '[': o += "\\["; break;
+      case ']': o += "\\]"; break;
+      case '\n':
+      case '\r': o += ' '; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string cell(const Cell& c) {
+  const std::string t = md_escape(c.text);
+  switch (c.mark) {
+    case Mark::pass: return "✓ " + t;
+    case Mark::fail: return "**✗ " + t + "**";
+    case Mark::unresolved: return "**? " + t + "**";
+    case Mark::skip: return "– " + t;
+    case Mark::na: return "_" + t + "_";
+    case Mark::overridden: return "**" + t + "**";
+    case Mark::none: break;
+  }
+  return t;
+}
+
+}  // namespace
+
+std::string render_markdown(const Document& doc) {
+  std::ostringstream o;
+  for (const Block& b : doc.blocks) {
+    switch (b.kind) {
+      case Block::Kind::heading:
+        o << std::string(static_cast<std::size_t>(b.level), '#') << " " << md_escape(b.text) << "\n\n";
+        break;
+      case Block::Kind::paragraph: o << md_escape(b.text) << "\n\n"; break;
+      case Block::Kind::code: o << "```\n" << b.text << "\n```\n\n"; break;
+      case Block::Kind::list:
+        for (const std::string& item : b.items) o << "- " << md_escape(item) << "\n";
+        o << "\n";
+        break;
+      case Block::Kind::table: {
+        const Table& t = b.table;
+        o << "|";
+        for (const std::string& h : t.header) o << " " << md_escape(h) << " |";
+        o << "\n|";
+        for (std::size_t i = 0; i < t.header.size(); ++i) o << "---|";
+        o << "\n";
+        for (const auto& row : t.rows) {
+          o << "|";
+          for (std::size_t i = 0; i < t.header.size(); ++i)
+            o << " " << (i < row.size() ? cell(row[i]) : "") << " |";
+          o << "\n";
+        }
+        o << "\n";
+        break;
+      }
+      case Block::Kind::figure: {
+        const Figure& f = b.figure;
+        o << "![" << md_escape(f.title) << "](" << f.image << ")\n\n" << md_escape(f.caption) << " Data:";
+        for (const std::string& d : f.data) o << " [" << md_escape(d) << "](" << d << ")";
+        o << "; script: [" << md_escape(f.script) << "](" << f.script << ").\n\n";
+        break;
+      }
+    }
+  }
+  return o.str();
+}
+
+}  // namespace crossdyn::report
