@@ -146,10 +146,12 @@ Json run_sweep(const Suite& suite, const ScenarioSpec& s, const EngineSpec& e, c
   std::vector<double> dts, errors, speeds, drifts, ref_errors;
   std::vector<bool> resolved;
   int expected = 0;
+  bool single_precision = false;
   for (double dt : s.dts) {
     const TrajectorySpec spec = trajectory_spec(suite, s, dt);
     auto engine = make_engine(e.id, e.options, spec.arm, dt);
     expected = engine->info().integrator_order;
+    single_precision = engine->info().precision == "float32";
     const Reference& ref = refs.get(s.name, dt);
     const Trajectory run = run_trajectory(*engine, spec);
     Json m = Json::object(), unused = Json::object();
@@ -161,10 +163,13 @@ Json run_sweep(const Suite& suite, const ScenarioSpec& s, const EngineSpec& e, c
     ref_errors.push_back(ref.self_error);
   }
   // Fit log(error) = p log(dt) + c over the points in the asymptotic range:
-  // error well above the reference's own (100x) and below 0.1 rad.
+  // error well above the reference's own (100x) and the engine's round-off
+  // floor (1e-14 rad in float64; 1e-4 rad in float32, ~1000 float eps, as
+  // its round-off grows with the number of steps), and below 0.1 rad.
+  const double floor = single_precision ? 1e-4 : 1e-14;
   std::vector<double> lx, ly;
   for (std::size_t i = 0; i < dts.size(); ++i) {
-    const bool ok = errors[i] > 100.0 * ref_errors[i] && errors[i] < 0.1 && errors[i] > 1e-14;
+    const bool ok = errors[i] > 100.0 * ref_errors[i] && errors[i] < 0.1 && errors[i] > floor;
     resolved.push_back(ok);
     if (ok) lx.push_back(std::log(dts[i])), ly.push_back(std::log(errors[i]));
   }
@@ -178,8 +183,9 @@ Json run_sweep(const Suite& suite, const ScenarioSpec& s, const EngineSpec& e, c
     out["metrics"]["convergence_order"] = nullptr;
     out["metrics"]["convergence_order_error"] = nullptr;
     out["notes"] =
-        Json::array({"fewer than 2 steps gave errors in the asymptotic range (100x the reference's "
-                     "own error .. 0.1 rad): no order fitted"});
+        Json::array({"fewer than 2 steps gave errors in the asymptotic range (above 100x the "
+                     "reference's own error and the engine's round-off floor, below 0.1 rad): "
+                     "no order fitted"});
   }
   out["metrics"]["points_fitted"] = lx.size();
   out["metrics"]["finest_error"] = errors.back();

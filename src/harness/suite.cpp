@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -272,12 +273,17 @@ Suite load_suite(const std::string& path) {
           for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
           r.fail(kv.first, field, std::string("not a metric of ") + to_string(sc.type) + " (" + list + ")");
         }
+        // A bound is a number, or `none`: measured and reported, not checked.
+        auto bound = [&](const YAML::Node& v, const std::string& f) {
+          if (v.IsScalar() && v.Scalar() == "none") return std::numeric_limits<double>::quiet_NaN();
+          return r.number(v, f);
+        };
         if (kv.second.IsMap()) {
           for (const auto& ev : kv.second)
             sc.thresholds[metric][ev.first.as<std::string>()] =
-                r.number(ev.second, field + "." + ev.first.as<std::string>());
+                bound(ev.second, field + "." + ev.first.as<std::string>());
         } else {
-          sc.thresholds[metric]["default"] = r.number(kv.second, field);
+          sc.thresholds[metric]["default"] = bound(kv.second, field);
         }
       }
     }
@@ -292,7 +298,7 @@ std::optional<double> threshold_for(const ScenarioSpec& s, const std::string& me
   const std::string name = e.id.substr(0, e.id.find(':'));
   for (const std::string& key : {e.label, e.id, name, std::string("default")}) {
     const auto b = it->second.find(key);
-    if (b != it->second.end()) return b->second;
+    if (b != it->second.end()) return std::isnan(b->second) ? std::nullopt : std::optional<double>(b->second);
   }
   return std::nullopt;
 }
