@@ -106,6 +106,8 @@ class AnalyticEngine final : public Engine {
           {"abs_tol", format(abs_tol_), format(kDefaultTolerance), "per-step error control"});
       i.settings.push_back(
           {"rel_tol", format(rel_tol_), format(kDefaultTolerance), "per-step error control"});
+      i.settings.push_back(
+          {"substeps", std::to_string(substeps_), "1", "RKF78 steps are at most dt/substeps"});
     }
     return i;
   }

@@ -1,4 +1,4 @@
-// MuJoCo 2.2 as a crossdyn engine (docs: /work/shared/docs/engine-notes.md).
+// MuJoCo 2.2 as a crossdyn engine (docs/engines.md).
 //
 // The arm is compiled from generated MJCF (mjcf.cpp). Variants pick MuJoCo's
 // integrator; the model is otherwise identical:

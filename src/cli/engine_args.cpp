@@ -9,7 +9,7 @@
 namespace crossdyn::cli {
 
 void EngineArgs::add_to(CLI::App& cmd, bool with_dt) {
-  cmd.add_option("--model,-m", model, "model file (YAML, see docs/model-file.md)")->required();
+  cmd.add_option("--model,-m", model, "model file (YAML, see docs/conventions.md)")->required();
   cmd.add_option("--engine,-e", engine, "engine id NAME[:VARIANT] (see `crossdyn engines`)")
       ->capture_default_str();
   cmd.add_option("--option,-o", options, "engine option KEY=VALUE (repeatable)");

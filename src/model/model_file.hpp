@@ -1,4 +1,4 @@
-// Reading an arm from a model file (YAML, see docs/model-file.md).
+// Reading an arm from a model file (YAML, see docs/conventions.md).
 #pragma once
 
 #include <string>
