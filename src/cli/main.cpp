@@ -1,5 +1,5 @@
 // crossdyn: cross-validates physics engines against an analytic model.
-// Exit status (docs/cli.md): 0 success, 1 a validation check failed,
+// Exit status (docs/conventions.md): 0 success, 1 a validation check failed,
 // 2 bad input or usage, with one message on stderr.
 #include <exception>
 #include <iostream>
