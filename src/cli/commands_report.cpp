@@ -30,13 +30,13 @@ void add_report(CLI::App& app) {
   cmd->callback([args] {
     if (args->suite.empty() && args->results.empty())
       throw InputError("report: give a SUITE file to run, or --results FILE to render");
-    const std::string gnuplot = report::find_gnuplot();  // before a long run, not after
     report::RenderInfo info;
     info.report_command = g_command_line;
-    info.gnuplot_version = report::gnuplot_version(gnuplot);
     results::Json results;
+    std::string gnuplot;
     if (!args->results.empty()) {
-      results = report::load_results(args->results);
+      results = report::load_results(args->results);  // bad input first: it names the file
+      gnuplot = report::find_gnuplot();
       info.results_source = args->results;
       const std::string recorded = results["provenance"].value("suite_file", "");
       namespace fs = std::filesystem;
@@ -45,6 +45,7 @@ void add_report(CLI::App& app) {
                   << args->suite << "; rendering the results as they are\n";
     } else {
       const harness::Suite suite = harness::load_suite(args->suite);
+      gnuplot = report::find_gnuplot();  // before a long run, not after
       harness::RunOptions options;
       options.jobs = args->jobs;
       options.progress = ::isatty(STDERR_FILENO);
@@ -52,6 +53,7 @@ void add_report(CLI::App& app) {
       results = harness::run_suite(suite, options);
       info.results_source = "this run";
     }
+    info.gnuplot_version = report::gnuplot_version(gnuplot);
     report::write_report(results, args->out, info, gnuplot);
     std::cerr << "crossdyn: report written to " << args->out << "/index.html and " << args->out
               << "/report.md\n";

@@ -1,0 +1,10 @@
+# crossdyn report: rendering a committed results fixture (data/results.json,
+# a trimmed real run of suites/example.yaml). Needs gnuplot at run time; the
+# rendering tests skip, saying so, when it is missing.
+add_executable(report_tests test_report.cpp)
+target_include_directories(report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(report_tests PRIVATE CROSSDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                CROSSDYN_EXE="$<TARGET_FILE:crossdyn>")
+target_link_libraries(report_tests PRIVATE crossdyn_report GTest::gtest_main crossdyn_warnings)
+add_dependencies(report_tests crossdyn)
+gtest_discover_tests(report_tests TEST_PREFIX "report." DISCOVERY_TIMEOUT 30)
