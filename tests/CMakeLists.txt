@@ -59,3 +59,6 @@ foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(harness_tests crossdyn-${adapter})
 endforeach()
 gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Reports: links exist, HTML self-contained, plots labelled (tests/report/).
+add_subdirectory(report)

@@ -157,3 +157,65 @@ TEST_F(Cli, SimulateWritesTimeStateAndEnergy) {
 
 }  // namespace
 }  // namespace crossdyn::testing
+
+namespace crossdyn::testing {
+namespace {
+
+// `crossdyn inverse --engine analytic` itself (model file in, CSV through
+// 17-digit text, CSV out) against the independent sympy derivation
+// (tools/sympy_reference.py): <= 1e-12 relative on 24 random arms.
+TEST(CliSympy, InverseAgreesWithTheSymbolicDerivation) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("crossdyn-cli-sympy-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ifstream in(std::string(CROSSDYN_SOURCE_DIR) + "/tests/data/sympy_reference.csv");
+  std::string line;
+  int cases = 0;
+  double worst = 0.0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cell;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) cell.push_back(c);
+    const int n = std::stoi(cell[0]);
+    std::size_t k = 1;
+    std::string model = "gravity: [" + cell[1 + 5 * n] + ", " + cell[2 + 5 * n] + ", 0]\nlinks:\n";
+    for (int i = 0; i < n; ++i, k += 5)
+      model += "  - {length: " + cell[k] + ", width: " + cell[k + 1] + ", height: " + cell[k + 2] +
+               ", mass: " + cell[k + 3] + ", damping: " + cell[k + 4] + "}\n";
+    k += 2;
+    std::string header, row;
+    for (const char* block : {"q", "qd", "qdd"})
+      for (int i = 1; i <= n; ++i, ++k) {
+        header += (header.empty() ? "" : ",") + std::string(block) + std::to_string(i);
+        row += (row.empty() ? "" : ",") + cell[k];
+      }
+    const fs::path model_file = dir / ("arm" + std::to_string(cases) + ".yaml");
+    std::ofstream(model_file) << model;
+    const CommandResult r =
+        run_crossdyn("inverse -m " + model_file.string() + " -e analytic -i -", header + "\n" + row + "\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::istringstream out(r.out);
+    std::string out_header, out_row;
+    std::getline(out, out_header);
+    std::getline(out, out_row);
+    std::stringstream values(out_row);
+    double scale = 0.0, err = 0.0;
+    for (int i = 0; i < n; ++i, ++k) {
+      std::string v;
+      std::getline(values, v, ',');
+      const double want = std::stod(cell[k]);
+      scale = std::max(scale, std::abs(want));
+      err = std::max(err, std::abs(std::stod(v) - want));
+    }
+    worst = std::max(worst, err / scale);
+    EXPECT_LT(err / scale, 1e-12) << n << " links: " << line;
+    ++cases;
+  }
+  fs::remove_all(dir);
+  EXPECT_EQ(cases, 24);
+  std::printf("worst relative difference, crossdyn inverse vs sympy: %.3g\n", worst);
+}
+
+}  // namespace
+}  // namespace crossdyn::testing
