@@ -173,8 +173,8 @@ void sweep_figures(const Json& sc, const std::string& stem, Names& names, Scenar
   for (const RunData& r : runs) {
     const Json& s = (*r.run)["series"];
     if (!has_finite(s["error"]) || !has_finite(s.value("steps_per_second", Json()))) continue;
-    speed.curves.push_back(
-        {r.engine, r.file, column_of(r.keys, "steps_per_second"), column_of(r.keys, "error"), false, true});
+    speed.curves.push_back({r.engine, r.file, column_of(r.keys, "steps_per_second"),
+                            column_of(r.keys, "error"), false, true, colour_of(r.engine)});
   }
   speed.caption =
       "One point per time step of the sweep (dt = " + brief(sc["params"].value("dts", Json())) +
