@@ -56,13 +56,14 @@ ordered_json describe_engines() {
 }
 
 void print_table(const ordered_json& all) {
-  std::cout << "engine id            library / version              precision coords   integrator           "
+  std::cout << "engine id                          library / version              precision coords   "
+               "integrator           "
                "inverse  forward  mass     bias     energy\n";
   for (const auto& e : all["engines"])
     for (const auto& v : e["variants"]) {
       std::string id = v["id"].get<std::string>();
       if (v["id"] == e["name"].get<std::string>() + ":" + e["default_variant"].get<std::string>()) id += " *";
-      std::printf("%-20s ", id.c_str());
+      std::printf("%-34s ", id.c_str());
       if (v.contains("error")) {
         std::printf("cannot build: %s\n", v["error"].get<std::string>().c_str());
         continue;

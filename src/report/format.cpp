@@ -1,5 +1,7 @@
 #include "report/format.hpp"
 
+#include "results/junit.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -100,18 +102,6 @@ std::string base64(const std::string& bytes) {
   return o;
 }
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+std::string html_escape(const std::string& s) { return results::xml_escape(s); }
 
 }  // namespace crossdyn::report

@@ -6,6 +6,15 @@
 namespace crossdyn::results {
 namespace {
 
+std::string full_number(const Json& v) {
+  if (v.is_null()) return "-";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
+  return buf;
+}
+
+}  // namespace
+
 std::string xml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -24,15 +33,6 @@ std::string xml_escape(const std::string& s) {
   }
   return o;
 }
-
-std::string full_number(const Json& v) {
-  if (v.is_null()) return "-";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
-  return buf;
-}
-
-}  // namespace
 
 std::string short_number(const Json& v) {
   if (v.is_null()) return "-";
