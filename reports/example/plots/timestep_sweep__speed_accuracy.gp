@@ -18,8 +18,8 @@ set logscale x
 set format x '%.0e'
 set mxtics 1
 plot \
-  'data/timestep_sweep__analytic_rk4.csv' skip 1 using 3:(fl($2)) with linespoints pt 7 lc rgb '#999999' lw 3.4 ps 1.5 title 'analytic:rk4', \
-  'data/timestep_sweep__mujoco_euler.csv' skip 1 using 3:(fl($2)) with linespoints pt 7 lc rgb '#999999' lw 2.9 ps 1.3 title 'mujoco:euler', \
-  'data/timestep_sweep__mujoco_rk4.csv' skip 1 using 3:(fl($2)) with linespoints pt 7 lc rgb '#999999' lw 2.4 ps 1.1 title 'mujoco:rk4', \
-  'data/timestep_sweep__bullet_rk4.csv' skip 1 using 3:(fl($2)) with linespoints pt 7 lc rgb '#999999' lw 1.9 ps 0.9 title 'bullet:rk4', \
-  'data/timestep_sweep__ode_step.csv' skip 1 using 3:(fl($2)) with linespoints pt 7 lc rgb '#999999' lw 1.4 ps 0.7 title 'ode:step'
+  'data/timestep_sweep__analytic_rk4.csv' skip 1 using 3:(fl($2)) with linespoints pt 7 lc rgb '#0072b2' dt 1 lw 3.4 ps 1.5 title 'analytic:rk4', \
+  'data/timestep_sweep__mujoco_euler.csv' skip 1 using 3:(fl($2)) with linespoints pt 7 lc rgb '#d55e00' dt 1 lw 2.9 ps 1.3 title 'mujoco:euler', \
+  'data/timestep_sweep__mujoco_rk4.csv' skip 1 using 3:(fl($2)) with linespoints pt 7 lc rgb '#009e73' dt 1 lw 2.4 ps 1.1 title 'mujoco:rk4', \
+  'data/timestep_sweep__bullet_rk4.csv' skip 1 using 3:(fl($2)) with linespoints pt 7 lc rgb '#cc79a7' dt 1 lw 1.9 ps 0.9 title 'bullet:rk4', \
+  'data/timestep_sweep__ode_step.csv' skip 1 using 3:(fl($2)) with linespoints pt 7 lc rgb '#e69f00' dt 1 lw 1.4 ps 0.7 title 'ode:step'
