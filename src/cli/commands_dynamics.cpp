@@ -111,6 +111,11 @@ void add_simulate(CLI::App& app) {
       for (const auto& name : io::numbered(b, n)) header.push_back(name);
     for (const auto& name : {"T", "U", "E"}) header.push_back(name);
 
+    // At most 1e9 steps: far beyond any sensible run, and lround stays defined.
+    const double step_count = args->duration / engine->dt();
+    if (!(step_count <= 1e9))
+      throw InputError("--duration / --dt is " + std::to_string(step_count) + " steps (at most 1e9)");
+    const long steps = std::lround(step_count);
     io::OutputFile out(args->output);
     out.write_row(header);
     auto write = [&](long step) {
@@ -123,7 +128,6 @@ void add_simulate(CLI::App& app) {
       out.write_row(row);
     };
     // Steps are counted, never accumulated in floating point: t = k dt.
-    const long steps = std::lround(args->duration / engine->dt());
     write(0);
     for (long k = 1; k <= steps; ++k) {
       engine->step(tau);

@@ -242,6 +242,8 @@ Suite load_suite(const std::string& path) {
     if (sc.type == ScenarioType::timestep_sweep && sc.dts.size() < 2)
       r.fail(s, at + ".dts", "a sweep needs at least 2 time steps");
     if (s["duration"]) sc.duration = r.positive(s["duration"], at + ".duration");
+    for (double step : sc.dts.empty() ? std::vector<double>{sc.dt} : sc.dts)
+      if (sc.duration / step > 1e9) r.fail(s, at + ".duration", "more than 1e9 steps of dt");
     if (s["sample_interval"]) sc.sample_interval = r.positive(s["sample_interval"], at + ".sample_interval");
     if (s["divergence_threshold"])
       sc.divergence_threshold = r.positive(s["divergence_threshold"], at + ".divergence_threshold");

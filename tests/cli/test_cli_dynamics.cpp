@@ -139,6 +139,10 @@ TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run_crossdyn("frobnicate").status, 2);
   EXPECT_EQ(run_crossdyn("simulate -m " + kModel + " --dt 0 -T 1 --q0 0,0,0").status, 2);
   EXPECT_EQ(run_crossdyn("simulate -m " + kModel + " --dt 1e-3 -T 1 --q0 0,0").status, 2);
+  const CommandResult huge = run_crossdyn("simulate -m " + kModel + " --dt 1e-300 -T 1e10 --q0 0,0,0");
+  EXPECT_EQ(huge.status, 2);
+  EXPECT_EQ(huge.out, "") << "no partial CSV before the error";
+  EXPECT_THAT(huge.err, HasSubstr("steps (at most 1e9)"));
   EXPECT_EQ(run_crossdyn("inverse --help").status, 0);
 }
 
