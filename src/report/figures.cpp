@@ -17,15 +17,15 @@ double number_or_nan(const Json& v) {
   return NAN;
 }
 
-// The engines of the results, in order: an engine's index is its colour.
-const std::vector<std::string>* g_engines = nullptr;
-
-int colour_of(const std::string& engine) {
-  if (!g_engines) return 0;
-  const auto it = std::find(g_engines->begin(), g_engines->end(), engine);
-  return it == g_engines->end() ? static_cast<int>(g_engines->size())
-                                : static_cast<int>(it - g_engines->begin());
-}
+// An engine's colour is its index in the results' engine list, so it is the
+// same in every plot of a report.
+struct Palette {
+  const std::vector<std::string>& engines;
+  int of(const std::string& engine) const {
+    const auto it = std::find(engines.begin(), engines.end(), engine);
+    return static_cast<int>(it - engines.begin());  // engines.size() for an unknown one
+  }
+};
 
 bool ok_run(const Json& run) { return run.value("status", "") == "ok" && run.contains("series"); }
 
@@ -74,16 +74,17 @@ struct RunData {
   std::string engine, file;
   std::vector<std::string> keys;
   const Json* run;
+  int colour;
 };
 
 std::vector<RunData> write_runs(const Json& sc, const std::string& stem, const std::string& x, Names& names,
-                                ScenarioFigures& out) {
+                                const Palette& palette, ScenarioFigures& out) {
   std::vector<RunData> runs;
   for (const Json& run : sc["runs"]) {
     if (!ok_run(run) || !run["series"].contains(x)) continue;
     const std::string engine = run.value("engine", "?");
     RunData d{engine, "data/" + names.unique(stem + "__" + file_stem(engine)) + ".csv",
-              columns(run["series"], x), &run};
+              columns(run["series"], x), &run, palette.of(engine)};
     out.data.push_back({d.file, series_csv(run["series"], d.keys)});
     runs.push_back(std::move(d));
   }
@@ -96,7 +97,7 @@ void add_curves(Plot& p, const std::vector<RunData>& runs, const std::string& x,
   for (const RunData& r : runs) {
     if (!has_finite((*r.run)["series"][key])) continue;
     p.curves.push_back(
-        {r.engine, r.file, column_of(r.keys, x), column_of(r.keys, key), abs_y, points, colour_of(r.engine)});
+        {r.engine, r.file, column_of(r.keys, x), column_of(r.keys, key), abs_y, points, r.colour});
   }
 }
 
@@ -123,8 +124,8 @@ double reference_self_error(const Json& sc) {
 }
 
 void trajectory_figures(const Json& sc, const Json& model, const std::string& stem, Names& names,
-                        ScenarioFigures& out) {
-  const std::vector<RunData> runs = write_runs(sc, stem, "t", names, out);
+                        const Palette& palette, ScenarioFigures& out) {
+  const std::vector<RunData> runs = write_runs(sc, stem, "t", names, palette, out);
   const std::string name = sc.value("name", "?");
   Plot drift{names.unique(stem + "__energy_drift"), name + ": relative energy drift", "time t (s)",
              "|E(t) − E(0)| / energy scale (1)"};
@@ -164,8 +165,9 @@ void trajectory_figures(const Json& sc, const Json& model, const std::string& st
   }
 }
 
-void sweep_figures(const Json& sc, const std::string& stem, Names& names, ScenarioFigures& out) {
-  const std::vector<RunData> runs = write_runs(sc, stem, "dt", names, out);
+void sweep_figures(const Json& sc, const std::string& stem, Names& names, const Palette& palette,
+                   ScenarioFigures& out) {
+  const std::vector<RunData> runs = write_runs(sc, stem, "dt", names, palette, out);
   const std::string name = sc.value("name", "?");
   Plot speed{names.unique(stem + "__speed_accuracy"), name + ": speed against accuracy",
              "speed (steps per second of wall-clock time, 1/s)", "max joint-angle error over the run (rad)"};
@@ -174,7 +176,7 @@ void sweep_figures(const Json& sc, const std::string& stem, Names& names, Scenar
     const Json& s = (*r.run)["series"];
     if (!has_finite(s["error"]) || !has_finite(s.value("steps_per_second", Json()))) continue;
     speed.curves.push_back({r.engine, r.file, column_of(r.keys, "steps_per_second"),
-                            column_of(r.keys, "error"), false, true, colour_of(r.engine)});
+                            column_of(r.keys, "error"), false, true, r.colour});
   }
   speed.caption =
       "One point per time step of the sweep (dt = " + brief(sc["params"].value("dts", Json())) +
@@ -197,8 +199,8 @@ void sweep_figures(const Json& sc, const std::string& stem, Names& names, Scenar
     std::string title = r.engine + ": ";
     title += order.is_number() ? "fitted order " + short_number(order) : std::string("no order fitted");
     if (expected > 0) title += " (expected " + std::to_string(expected) + ")";
-    conv.curves.push_back({title, r.file, column_of(r.keys, "dt"), column_of(r.keys, "error"), false, true,
-                           colour_of(r.engine)});
+    conv.curves.push_back(
+        {title, r.file, column_of(r.keys, "dt"), column_of(r.keys, "error"), false, true, r.colour});
     for (std::size_t i = 0; i < s["dt"].size(); ++i) {
       const double dt = number_or_nan(s["dt"][i]);
       dmin = std::min(dmin, dt), dmax = std::max(dmax, dt);
@@ -227,8 +229,8 @@ void sweep_figures(const Json& sc, const std::string& stem, Names& names, Scenar
 }
 
 void matched_figures(const Json& sc, const Json& model, const std::string& stem, Names& names,
-                     ScenarioFigures& out) {
-  const std::vector<RunData> runs = write_runs(sc, stem, "t", names, out);
+                     const Palette& palette, ScenarioFigures& out) {
+  const std::vector<RunData> runs = write_runs(sc, stem, "t", names, palette, out);
   const std::string name = sc.value("name", "?");
   Plot err{names.unique(stem + "__error"), name + ": error against the same integrator in the analytic model",
            "time t (s)", "max over joints |q_i − q_twin,i| (rad)"};
@@ -258,7 +260,8 @@ const Term kTerms[] = {{"torque", "tau", "tau (N·m)"},
                        {"gravity", "gravity", "G (N·m)"},
                        {"coriolis", "coriolis", "Coriolis C·qd (N·m)"}};
 
-void inverse_figures(const Json& sc, const std::string& stem, Names& names, ScenarioFigures& out) {
+void inverse_figures(const Json& sc, const std::string& stem, Names& names, const Palette& palette,
+                     ScenarioFigures& out) {
   std::vector<const Json*> runs;
   for (const Json& run : sc["runs"])
     if (run.value("status", "") == "ok") runs.push_back(&run);
@@ -293,7 +296,7 @@ void inverse_figures(const Json& sc, const std::string& stem, Names& names, Scen
     if (any) {
       p.bars.columns.push_back(static_cast<int>(i) + 2);
       p.bars.titles.push_back(engine);
-      p.bars.colors.push_back(colour_of(engine));
+      p.bars.colors.push_back(palette.of(engine));
     } else {
       missing.push_back(engine);
     }
@@ -332,19 +335,18 @@ std::string Names::unique(const std::string& wanted) {
 ScenarioFigures scenario_figures(const Json& scenario, const Json& model,
                                  const std::vector<std::string>& engines, Names& names) {
   ScenarioFigures out;
-  g_engines = &engines;
+  const Palette palette{engines};
   const std::string type = scenario["params"].value("type", "");
   const std::string stem = file_stem(scenario.value("name", "scenario"));
   if (type == "inverse_dynamics")
-    inverse_figures(scenario, stem, names, out);
+    inverse_figures(scenario, stem, names, palette, out);
   else if (type == "timestep_sweep")
-    sweep_figures(scenario, stem, names, out);
+    sweep_figures(scenario, stem, names, palette, out);
   else if (type == "integrator_matched")
-    matched_figures(scenario, model, stem, names, out);
+    matched_figures(scenario, model, stem, names, palette, out);
   else if (type == "free_swing" || type == "driven" || type == "zero_gravity_spin")
-    trajectory_figures(scenario, model, stem, names, out);
+    trajectory_figures(scenario, model, stem, names, palette, out);
   // Drop plots with nothing to draw (gnuplot refuses an empty plot).
-  g_engines = nullptr;
   std::erase_if(out.plots, [](const Plot& p) { return p.curves.empty() && p.bars.columns.empty(); });
   return out;
 }
