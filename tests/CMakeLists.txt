@@ -17,12 +17,16 @@ add_executable(foundation_tests
   analytic/test_sympy_reference.cpp
   analytic/test_integrators.cpp
   model/test_model_file.cpp
-  cli/test_cli_dynamics.cpp)
+  cli/test_cli_dynamics.cpp
+  cli/test_cli_info.cpp)
 target_include_directories(foundation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(foundation_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}
                                                     CROSSDYN_EXE="$<TARGET_FILE:crossdyn>")
 target_link_libraries(foundation_tests PRIVATE crossdyn_core GTest::gmock GTest::gtest_main crossdyn_warnings)
-add_dependencies(foundation_tests crossdyn crossdyn-analytic)
+add_dependencies(foundation_tests crossdyn)
+foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
+  add_dependencies(foundation_tests crossdyn-${adapter})  # `crossdyn engines` lists them all
+endforeach()
 gtest_discover_tests(foundation_tests DISCOVERY_TIMEOUT 30)
 
 # The conformance suite: one test per engine variant x model x check, over
