@@ -32,7 +32,7 @@ std::vector<Case> all_cases() {
     for (const std::string& v : e.entry.variants) {
       const std::string id = e.entry.name + ":" + v;
       if (deliberately_wrong(id)) continue;
-      for (const char* model : {"arm3", "arm2"}) cases.push_back({id, model});
+      for (const char* model : {"arm3", "arm2", "arm3_damped"}) cases.push_back({id, model});
     }
   return cases;
 }

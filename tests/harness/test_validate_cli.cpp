@@ -91,6 +91,12 @@ TEST_F(Validate, ACrashingEngineFailsAloneWithItsReason) {
   EXPECT_TRUE(std::regex_search(r.out, ok)) << r.out;
 }
 
+TEST_F(Validate, DampedSuitePasses) {
+  // Every adapter maps joint damping faithfully (suites/damped.yaml).
+  const CommandResult r = run_crossdyn("validate " + kSrc + "/suites/damped.yaml");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+}
+
 TEST_F(Validate, BadSuiteExitsTwoNamingTheFile) {
   const CommandResult r = run_crossdyn("validate /nonexistent/suite.yaml");
   EXPECT_EQ(r.status, 2);
