@@ -48,7 +48,12 @@ Trajectory run_trajectory(Engine& engine, const TrajectorySpec& spec) {
   const bool engine_energy = engine.capabilities().energy.offered();
   const bool separation = engine.capabilities().joint_separation.offered();
   Trajectory out;
-  out.energy_source = engine_energy ? "engine" : "analytic energy of the engine's joint state";
+  // Maximal-coordinate engines compute energy from their bodies, which can
+  // differ from the energy of their joint angles by the anchor gap.
+  const bool maximal = engine.info().coordinates == "maximal";
+  out.energy_source = !engine_energy ? "analytic energy of the engine's joint state"
+                      : maximal      ? "engine, from its bodies' poses and velocities"
+                                     : "engine, from its joint state";
   engine.set_state(spec.q0, spec.qd0);
   double work = 0.0;
   auto record = [&](long k) {
