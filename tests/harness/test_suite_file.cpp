@@ -68,6 +68,12 @@ TEST_F(SuiteFile, LoadsAndResolvesThresholds) {
   EXPECT_FALSE(threshold_for(sc, "energy_drift_max", s.engines[0]));
 }
 
+TEST_F(SuiteFile, NoneMeansReportWithoutChecking) {
+  const Suite s = load_suite(write(good_with("analytic: 1.0e-6", "analytic: none")));
+  EXPECT_FALSE(threshold_for(s.scenarios[0], "trajectory_max_error", s.engines[0]));
+  EXPECT_EQ(*threshold_for(s.scenarios[0], "trajectory_max_error", s.engines[1]), 2e-6);
+}
+
 TEST_F(SuiteFile, UnknownKeyNamesTheLine) {
   EXPECT_THAT(error_of(good_with("    dt: 1.0e-3", "    dtt: 1.0e-3")),
               HasSubstr("s.yaml:10: scenarios[0].dtt: unknown key"));

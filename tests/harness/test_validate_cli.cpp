@@ -46,6 +46,21 @@ TEST_F(Validate, CiSuitePassesAndWritesJunit) {
     EXPECT_TRUE(e["available"].get<bool>()) << e["label"] << ": " << e.value("reason", "");
     EXPECT_GE(count(xml, "classname=\"crossdyn." + e["label"].get<std::string>() + "\""), 5) << e["label"];
   }
+  // "unresolved" is used exactly where the engine's error is within 3x the
+  // reference's own (the RK4 engines over the chaotic 2 s swing), never as
+  // a silent pass.
+  int unresolved = 0;
+  for (const auto& c : results["checks"]) {
+    if (c["status"] != "unresolved") continue;
+    ++unresolved;
+    for (const auto& s : results["scenarios"])
+      for (const auto& run : s["runs"])
+        if (s["name"] == c["scenario"] && run["engine"] == c["engine"]) {
+          EXPECT_LT(c["measured"].get<double>(), 3.0 * run["metrics"]["reference_error"].get<double>());
+        }
+  }
+  EXPECT_GE(unresolved, 3)
+      << "mujoco:rk4, bullet:rk4 and analytic:rk4 free swings are at the reference's own error";
   // Convergence orders measured: ~1 for Euler variants and ODE, ~4 for RK4.
   for (const auto& s : results["scenarios"]) {
     if (s["name"] != "timestep_sweep") continue;
