@@ -49,10 +49,6 @@ Matrix Lagrangian::jacobian(const Angles& a, int i) const {
   return J;
 }
 
-Matrix Lagrangian::com_jacobian_partial(const Vector& q, int i, int l) const {
-  return jacobian_partial(Angles(q), i, l);
-}
-
 Matrix Lagrangian::jacobian_partial(const Angles& a, int i, int l) const {
   Matrix dJ = Matrix::Zero(2, dof());
   // ∂/∂q_l of column j: Σ_{k=max(j,l)..i} r_k (−cos φ_k, −sin φ_k).

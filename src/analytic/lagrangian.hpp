@@ -31,8 +31,6 @@ class Lagrangian {
   Eigen::Vector2d com_position(const Vector& q, int i) const;
   // ∂p_ci/∂q, 2 x N [m/rad]: column j is zero for j > i.
   Matrix com_jacobian(const Vector& q, int i) const;
-  // ∂/∂q_l of com_jacobian(q, i), 2 x N [m/rad²].
-  Matrix com_jacobian_partial(const Vector& q, int i, int l) const;
 
   // M(q), N x N [kg·m²], symmetric positive definite.
   Matrix mass_matrix(const Vector& q) const;
@@ -58,6 +56,8 @@ class Lagrangian {
   Energy energy(const Vector& q, const Vector& qd) const;
 
  private:
+  // com_jacobian from precomputed sines and cosines, and its ∂/∂q_l
+  // (2 x N [m/rad²]), used for ∂M/∂q.
   Matrix jacobian(const Angles& a, int i) const;
   Matrix jacobian_partial(const Angles& a, int i, int l) const;
 

@@ -301,7 +301,7 @@ Reference reference_from_json(const Json& j) {
   t.momentum = j["momentum"].get<std::vector<double>>();
   t.wall_seconds = j["wall_seconds"];
   t.steps = j["steps"];
-  t.energy_source = "engine";
+  t.energy_source = "engine, from its joint state";  // analytic:lagrange
   return r;
 }
 

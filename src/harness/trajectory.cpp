@@ -30,8 +30,9 @@ TrajectorySpec trajectory_spec(const Suite& suite, const ScenarioSpec& s, double
   return t;
 }
 
-double angular_momentum(const Arm& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  const analytic::Lagrangian model(arm);
+double angular_momentum(const analytic::Lagrangian& model, const Eigen::VectorXd& q,
+                        const Eigen::VectorXd& qd) {
+  const Arm& arm = model.arm();
   double h = 0.0, omega = 0.0;
   for (int i = 0; i < arm.dof(); ++i) {
     omega += qd[i];
@@ -65,7 +66,7 @@ Trajectory run_trajectory(Engine& engine, const TrajectorySpec& spec) {
     out.kinetic.push_back(e.kinetic);
     out.potential.push_back(e.potential);
     out.work.push_back(work);
-    out.momentum.push_back(angular_momentum(spec.arm, q, qd));
+    out.momentum.push_back(angular_momentum(model, q, qd));
     if (separation) out.separation.push_back(engine.joint_separation());
   };
   record(0);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "analytic/lagrangian.hpp"
 #include "crossdyn/engine.hpp"
 #include "harness/suite.hpp"
 
@@ -49,6 +50,7 @@ Trajectory run_trajectory(Engine& engine, const TrajectorySpec& spec);
 
 // Angular momentum of the arm about the base (world z) [kg·m²/s]:
 // Σ m_i (p_ci × v_ci)_z + Izz_i φ̇_i.
-double angular_momentum(const Arm& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+double angular_momentum(const analytic::Lagrangian& model, const Eigen::VectorXd& q,
+                        const Eigen::VectorXd& qd);
 
 }  // namespace crossdyn::harness
