@@ -41,6 +41,7 @@ class AnalyticEngine final : public Engine {
  public:
   AnalyticEngine(const Arm& arm, const EngineConfig& config)
       : Engine(arm, config), model_(arm), variant_(config.variant) {
+    require_planar(arm, "analytic");
     OptionReader options("analytic", config.options);
     Integrator default_integrator = Integrator::rkf78;
     if (variant_ == "euler") default_integrator = Integrator::euler;
@@ -122,6 +123,7 @@ class AnalyticEngine final : public Engine {
       c.bias = {Support::derived, "Newton-Euler pass with qdd = 0, damping removed"};
     }
     c.joint_separation = {Support::none, "reduced coordinates: joints cannot separate"};
+    c.tip_position = c.tip_jacobian = {Support::none, "not built yet for ABI 3 in this adapter"};
     return c;
   }
 

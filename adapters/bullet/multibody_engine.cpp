@@ -62,6 +62,7 @@ class MultiBodyEngine final : public Engine {
  public:
   MultiBodyEngine(const Arm& arm, const EngineConfig& config)
       : Engine(arm, config), variant_(config.variant) {
+    require_planar(arm, "bullet (this adapter version)");
     if (variant_ != "euler" && variant_ != "rk4")
       throw InputError(std::string(kMultiBodyName) + ": unknown variant '" + variant_ +
                        "' (use euler or rk4)");
@@ -145,6 +146,7 @@ class MultiBodyEngine final : public Engine {
                 "from Bullet's link states: compTreeLinkVelocities (COM velocity, angular velocity) and "
                 "localPosToWorld (COM positions)"};
     c.joint_separation = {Support::none, "reduced coordinates: joints cannot separate"};
+    c.tip_position = c.tip_jacobian = {Support::none, "not built yet for ABI 3 in this adapter"};
     return c;
   }
 

@@ -59,6 +59,7 @@ struct RigidWorld {
 class RigidEngine final : public Engine {
  public:
   RigidEngine(const Arm& arm, const EngineConfig& config) : Engine(arm, config), variant_(config.variant) {
+    require_planar(arm, "bullet-rigid (this adapter version)");
     if (variant_ != "sequential-impulse")
       throw InputError(std::string(kRigidName) + ": unknown variant '" + variant_ +
                        "' (use sequential-impulse)");
@@ -139,6 +140,7 @@ class RigidEngine final : public Engine {
                 "included)"};
     c.joint_separation = {Support::native,
                           "largest distance between the two bodies' world copies of a hinge anchor [m]"};
+    c.tip_position = c.tip_jacobian = {Support::none, "not built yet for ABI 3 in this adapter"};
     return c;
   }
 

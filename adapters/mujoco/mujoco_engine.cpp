@@ -62,6 +62,7 @@ class MujocoEngine final : public Engine {
  public:
   MujocoEngine(const Arm& arm, const EngineConfig& config)
       : Engine(arm, config), variant_(find_variant(config.variant)) {
+    require_planar(arm, "mujoco (this adapter version)");
     OptionReader options("mujoco", config.options);
     options.finish();  // no engine options yet: anything given is a typo
     model_ = load_mjcf(make_mjcf(arm, {config.dt, variant_.mjcf}));
@@ -116,6 +117,7 @@ class MujocoEngine final : public Engine {
     c.bias = {Support::native, "qfrc_bias after mj_forward"};
     c.energy = {Support::native, "d->energy after mj_forward (<flag energy=\"enable\"/>)"};
     c.joint_separation = {Support::none, "reduced coordinates: joints cannot separate"};
+    c.tip_position = c.tip_jacobian = {Support::none, "not built yet for ABI 3 in this adapter"};
     return c;
   }
 

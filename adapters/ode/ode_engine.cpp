@@ -229,6 +229,7 @@ enum class Stepper { step, quickstep };
 class OdeEngine final : public Engine {
  public:
   OdeEngine(const Arm& arm, const EngineConfig& config) : Engine(arm, config), variant_(config.variant) {
+    require_planar(arm, "ode (this adapter version)");
     init_ode_once();
     const OdeDefaults& d = ode_defaults();
     if (variant_ == "quickstep")
@@ -319,6 +320,7 @@ class OdeEngine final : public Engine {
                 "from body states (T = sum 1/2 m v^2 + 1/2 w.I w, U = -sum m g.p), not joint coordinates"};
     c.joint_separation = {Support::native,
                           "largest |dJointGetHingeAnchor - dJointGetHingeAnchor2| over the hinges [m]"};
+    c.tip_position = c.tip_jacobian = {Support::none, "not built yet for ABI 3 in this adapter"};
     return c;
   }
 

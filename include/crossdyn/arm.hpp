@@ -1,10 +1,15 @@
 // The arm as plain data: what every engine adapter builds from.
 //
 // Conventions (see docs/conventions.md, all SI):
-//  - the arm moves in the world x-y plane, every joint is revolute about +z,
-//    joint 1 sits at the world origin;
-//  - q_i is the angle of link i relative to link i-1 (link 0 is world +x),
-//    counter-clockwise positive; tau_i acts on link i from link i-1;
+//  - joint 1 sits at the world origin; at q = 0 every link frame is parallel
+//    to the world frame and every link lies along world +x;
+//  - joint i is revolute about its axis k_i, given in link i's own frame
+//    (default +z: the planar arm, moving in the world x-y plane);
+//    frames R_0 = I, R_i = R_{i-1} Rot(k_i, q_i); joint i+1 sits at
+//    p_{i+1} = p_i + R_i (a_i, 0, 0);
+//  - q_i is the angle of link i relative to link i-1, right-handed about
+//    k_i (counter-clockwise about +z for a planar arm); tau_i is the torque
+//    about z_i = R_i k_i on link i from link i-1;
 //  - link i is a uniform solid cuboid, `length` a along its own x axis,
 //    `width` w along y, `height` h along z; joint i is at its proximal end and
 //    its centre of mass at a/2 along x.
@@ -27,6 +32,11 @@ struct Link {
   double height = 0.0;   // h [m], along the link's z axis
   double mass = 0.0;     // m [kg]
   double damping = 0.0;  // viscous damping of joint i [N·m·s/rad]
+  // Unit axis k_i of joint i in link i's frame (= the world frame at q = 0).
+  std::array<double, 3> axis{0.0, 0.0, 1.0};
+
+  // True when the joint turns about +z exactly, as in a planar arm.
+  bool axis_is_z() const { return axis[0] == 0.0 && axis[1] == 0.0 && axis[2] == 1.0; }
 
   // Principal moments about the centre of mass [kg·m²], link frame.
   double ixx() const { return mass * (width * width + height * height) / 12.0; }
@@ -43,6 +53,14 @@ struct Arm {
   static constexpr int kMaxLinks = 64;
 
   int dof() const { return static_cast<int>(links.size()); }
+
+  // Every joint about +z: the planar arm of the contract, moving in the
+  // world x-y plane (the handout's closed forms hold only for these).
+  bool is_planar() const {
+    for (const Link& l : links)
+      if (!l.axis_is_z()) return false;
+    return true;
+  }
 
   bool has_damping() const {
     for (const Link& l : links)

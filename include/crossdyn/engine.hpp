@@ -7,13 +7,17 @@
 //
 // Units: q [rad], qd [rad/s], qdd [rad/s²], tau [N·m], energies [J],
 // lengths [m], dt [s]. Vectors have dimension arm.dof(), joint order base to
-// tip. Joint coordinates follow include/crossdyn/arm.hpp.
+// tip. Joint coordinates and frames follow include/crossdyn/arm.hpp; points,
+// Jacobians and vectors are expressed in the world frame.
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -64,6 +68,8 @@ struct Capabilities {
   Capability bias;              // C(q, qd) qd + G(q), damping excluded
   Capability energy;            // T and U of the current state
   Capability joint_separation;  // largest joint-anchor gap (maximal coords)
+  Capability tip_position;      // p_{N+1}(q), the tip of the last link
+  Capability tip_jacobian;      // 6 x N geometric Jacobian of the tip
 };
 
 // One setting that changes the physics, for the defaults audit.
@@ -72,14 +78,46 @@ struct Setting {
   std::string value;           // what crossdyn used
   std::string engine_default;  // what the engine does if left alone
   std::string note;            // why crossdyn changed it, or what it means
-  bool overridden() const { return value != engine_default; }
+  // Decided by value, not spelling: the two are split at blanks, and tokens
+  // that both read as numbers compare as numbers ("0 0 0" equals "0" when
+  // every value token equals the one default token; "1e-10" equals "1.0e-10").
+  bool overridden() const { return !same_value(value, engine_default); }
+
+  static bool same_value(const std::string& a, const std::string& b) {
+    const std::vector<std::string> x = tokens(a), y = tokens(b);
+    if (x.empty() || y.empty()) return x.empty() && y.empty();
+    if (x.size() != y.size() && x.size() != 1 && y.size() != 1) return false;
+    const std::size_t n = std::max(x.size(), y.size());  // a single token stands for every entry
+    for (std::size_t i = 0; i < n; ++i)
+      if (!same_token(x[x.size() == 1 ? 0 : i], y[y.size() == 1 ? 0 : i])) return false;
+    return true;
+  }
+
+ private:
+  static std::vector<std::string> tokens(const std::string& s) {
+    std::istringstream in(s);
+    std::vector<std::string> t;
+    for (std::string w; in >> w;) t.push_back(w);
+    return t;
+  }
+  static bool same_token(const std::string& a, const std::string& b) {
+    if (a == b) return true;
+    char* end_a = nullptr;
+    char* end_b = nullptr;
+    const double x = std::strtod(a.c_str(), &end_a), y = std::strtod(b.c_str(), &end_b);
+    return end_a != a.c_str() && *end_a == '\0' && end_b != b.c_str() && *end_b == '\0' && x == y;
+  }
 };
 
 struct EngineInfo {
-  std::string name;          // engine name, e.g. "mujoco"
-  std::string variant;       // e.g. "rk4"
-  std::string library;       // e.g. "MuJoCo"
-  std::string version;       // read from the library at run time
+  std::string name;     // engine name, e.g. "mujoco"
+  std::string variant;  // e.g. "rk4"
+  std::string library;  // e.g. "MuJoCo"
+  std::string version;  // the engine library's version
+  // Where `version` comes from: "library" (asked of the loaded library at
+  // run time) or "build" (the headers the adapter was compiled against,
+  // when the library offers no run-time query).
+  std::string version_source = "library";
   std::string precision;     // "float64" or "float32"
   std::string coordinates;   // "reduced" or "maximal"
   std::string integrator;    // e.g. "semi-implicit Euler"
@@ -216,6 +254,27 @@ class Engine {
     require(capabilities().joint_separation, "joint separation");
     return do_joint_separation();
   }
+  // The tip p_{N+1}: the far end of the last link's centre line, world
+  // frame [m], at joint angles q (does not change the engine's state).
+  Eigen::Vector3d tip_position(const Vector& q) {
+    require(capabilities().tip_position, "tip position");
+    check("tip_position", "q", q);
+    const Eigen::Vector3d p = do_tip_position(q);
+    if (!p.allFinite()) throw EngineError(info().id() + ": tip_position returned a non-finite point");
+    return p;
+  }
+  // Geometric Jacobian of the tip, 6 x N, world frame: column j is
+  // (z_j × (p_{N+1} − p_j), z_j) — linear rows [m/rad] first, then angular
+  // rows [1] — so that (v_tip, ω_N) = J(q) qd.
+  Matrix tip_jacobian(const Vector& q) {
+    require(capabilities().tip_jacobian, "tip Jacobian");
+    check("tip_jacobian", "q", q);
+    Matrix J = do_tip_jacobian(q);
+    if (J.rows() != 6 || J.cols() != dof())
+      throw EngineError(info().id() + ": tip_jacobian returned " + std::to_string(J.rows()) + " x " +
+                        std::to_string(J.cols()) + ", expected 6 x " + std::to_string(dof()));
+    return J;
+  }
 
  protected:
   Engine(const Arm& arm, const EngineConfig& config) : arm_(arm), dt_(config.dt) {
@@ -234,6 +293,8 @@ class Engine {
   virtual Vector do_bias(const Vector&, const Vector&) { return {}; }
   virtual Energy do_energy() { return {}; }
   virtual double do_joint_separation() { return 0.0; }
+  virtual Eigen::Vector3d do_tip_position(const Vector&) { return Eigen::Vector3d::Constant(NAN); }
+  virtual Matrix do_tip_jacobian(const Vector&) { return {}; }
 
  private:
   void check(const char* what, const char* name, const Vector& v) const {
@@ -249,6 +310,17 @@ class Engine {
   Arm arm_;
   double dt_;
 };
+
+// For engines and formulations that hold only in the plane (every joint
+// about +z): refuses a spatial arm with a clear "unsupported" message, never
+// a wrong number.
+inline void require_planar(const Arm& arm, const std::string& who) {
+  if (arm.is_planar()) return;
+  for (int i = 0; i < arm.dof(); ++i)
+    if (!arm.links[i].axis_is_z())
+      throw Unsupported(who + " supports planar arms only (every joint about +z); joint " +
+                        std::to_string(i + 1) + " of '" + arm.name + "' turns about another axis");
+}
 
 // What an adapter plugin exports. One plugin may offer several engines
 // (bullet and bullet-rigid share a library build).
@@ -275,8 +347,10 @@ class Plugin {
   }
 };
 
-// Bump when anything above changes layout or meaning.
-inline constexpr int kPluginAbiVersion = 2;
+// Bump when anything above (or in arm.hpp) changes layout or meaning.
+// 3: joint axes (Link::axis), tip position and Jacobian capabilities,
+//    EngineInfo::version_source, Setting::overridden by value.
+inline constexpr int kPluginAbiVersion = 3;
 
 }  // namespace crossdyn
 

@@ -14,7 +14,9 @@ Json to_json(const Capabilities& c) {
           {"mass_matrix", to_json(c.mass_matrix)},
           {"bias", to_json(c.bias)},
           {"energy", to_json(c.energy)},
-          {"joint_separation", to_json(c.joint_separation)}};
+          {"joint_separation", to_json(c.joint_separation)},
+          {"tip_position", to_json(c.tip_position)},
+          {"tip_jacobian", to_json(c.tip_jacobian)}};
 }
 
 Json to_json(const EngineInfo& info) {
@@ -28,6 +30,7 @@ Json to_json(const EngineInfo& info) {
   return {{"id", info.id()},
           {"library", info.library},
           {"version", info.version},
+          {"version_source", info.version_source},
           {"precision", info.precision},
           {"coordinates", info.coordinates},
           {"integrator", info.integrator},

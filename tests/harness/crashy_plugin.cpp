@@ -33,8 +33,8 @@ class CrashyEngine final : public crossdyn::Engine {
   }
   crossdyn::Capabilities capabilities() const override {
     crossdyn::Capabilities c;
-    c.inverse_dynamics = c.forward_dynamics = c.mass_matrix = c.bias = c.energy =
-        c.joint_separation = {crossdyn::Support::none, "test plugin"};
+    c.inverse_dynamics = c.forward_dynamics = c.mass_matrix = c.bias = c.energy = c.joint_separation =
+        c.tip_position = c.tip_jacobian = {crossdyn::Support::none, "test plugin"};
     return c;
   }
 
