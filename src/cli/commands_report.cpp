@@ -18,6 +18,7 @@ void add_report(CLI::App& app) {
   struct Args {
     std::string suite, out, results;
     int jobs = 0;
+    bool allow_missing = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -27,6 +28,8 @@ void add_report(CLI::App& app) {
       ->required();
   cmd->add_option("--results", args->results, "render this results.json instead of running the suite");
   cmd->add_option("--jobs,-j", args->jobs, "parallel jobs (default: the suite's, else one per core)");
+  cmd->add_flag("--allow-missing", args->allow_missing,
+                "engines this crossdyn was built without are reported, not failed");
   cmd->callback([args] {
     if (args->suite.empty() && args->results.empty())
       throw InputError("report: give a SUITE file to run, or --results FILE to render");
@@ -48,6 +51,7 @@ void add_report(CLI::App& app) {
       gnuplot = report::find_gnuplot();  // before a long run, not after
       harness::RunOptions options;
       options.jobs = args->jobs;
+      options.allow_missing = args->allow_missing;
       options.progress = ::isatty(STDERR_FILENO);
       options.command_line = g_command_line;
       results = harness::run_suite(suite, options);

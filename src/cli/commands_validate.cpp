@@ -18,6 +18,7 @@ void add_validate(CLI::App& app) {
   struct Args {
     std::string suite, out, junit;
     int jobs = 0;
+    bool allow_missing = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("validate", "run a validation suite: pass/fail per engine and check");
@@ -25,10 +26,14 @@ void add_validate(CLI::App& app) {
   cmd->add_option("--out", args->out, "directory for results.json");
   cmd->add_option("--junit", args->junit, "JUnit XML file (one testcase per engine x check)");
   cmd->add_option("--jobs,-j", args->jobs, "parallel jobs (default: the suite's, else one per core)");
+  cmd->add_flag("--allow-missing", args->allow_missing,
+                "engines this crossdyn was built without are reported, not failed (a suite entry can "
+                "say `optional: true` instead)");
   cmd->callback([args] {
     const harness::Suite suite = harness::load_suite(args->suite);
     harness::RunOptions options;
     options.jobs = args->jobs;
+    options.allow_missing = args->allow_missing;
     options.progress = ::isatty(STDERR_FILENO);
     options.command_line = g_command_line;
     const results::Json results = harness::run_suite(suite, options);

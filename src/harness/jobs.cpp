@@ -10,13 +10,15 @@
 #include <cstring>
 #include <exception>
 
+#include "crossdyn/engine.hpp"
+
 namespace crossdyn::harness {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
 // First byte of a child's message: what kind of result follows.
-constexpr char kOk = 'O', kError = 'E';
+constexpr char kOk = 'O', kError = 'E', kUnsupported = 'U';
 
 void write_all(int fd, const std::string& data) {
   std::size_t done = 0;
@@ -43,6 +45,8 @@ struct Running {
   std::string message;
   try {
     message = kOk + job.run();
+  } catch (const Unsupported& e) {
+    message = kUnsupported + std::string(e.what());
   } catch (const std::exception& e) {
     message = kError + std::string(e.what());
   } catch (...) {
@@ -76,7 +80,7 @@ void finish(Running& r, JobOutcome& out) {
     out.status = JobOutcome::Status::ok;
     out.output = r.data.substr(1);
   } else {
-    out.status = JobOutcome::Status::error;
+    out.status = r.data[0] == kUnsupported ? JobOutcome::Status::unsupported : JobOutcome::Status::error;
     out.reason = r.data.substr(1);
   }
 }
@@ -87,6 +91,7 @@ const char* to_string(JobOutcome::Status s) {
   switch (s) {
     case JobOutcome::Status::ok: return "ok";
     case JobOutcome::Status::error: return "error";
+    case JobOutcome::Status::unsupported: return "unsupported";
     case JobOutcome::Status::crashed: return "crashed";
     case JobOutcome::Status::timed_out: return "timeout";
   }

@@ -14,7 +14,9 @@ struct Job {
 };
 
 struct JobOutcome {
-  enum class Status { ok, error, crashed, timed_out };
+  // unsupported: run() threw crossdyn::Unsupported (the engine declares it
+  // cannot do this); error: it threw anything else.
+  enum class Status { ok, error, unsupported, crashed, timed_out };
   Status status = Status::ok;
   std::string output;  // what run() returned (ok)
   std::string reason;  // the exception message, the signal, the exit status or the timeout

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -101,29 +102,39 @@ Json check(const std::string& engine, const std::string& scenario, const std::st
           {"threshold", threshold}, {"status", status},     {"reason", reason}};
 }
 
+// Run statuses that are not failures of the engine: it declared the run
+// unsupported (skip), or it is not in this crossdyn and that is allowed.
+constexpr const char* kUnsupported = "unsupported";
+constexpr const char* kMissingAllowed = "missing";
+
 // The checks of one engine x scenario run.
 void add_checks(const ScenarioSpec& s, const EngineSpec& e, const Json& run, Json& checks) {
   const std::string status = run["status"];
   const std::string name = s.name;
-  // Every run is a check of its own: it completed.
-  if (status == "unavailable") {
-    checks.push_back(check(e.label, name, "completed", nullptr, nullptr, "skip", run["reason"]));
+  const std::string reason = run.value("reason", "");
+  // Every run is a check of its own: it completed. A missing engine that is
+  // allowed to be missing gets that one line and nothing else.
+  if (status == kMissingAllowed) {
+    checks.push_back(check(e.label, name, "completed", nullptr, nullptr, "missing", reason));
+    return;
+  }
+  if (status == kUnsupported) {
+    checks.push_back(check(e.label, name, "completed", nullptr, nullptr, "skip", reason));
   } else if (status != "ok") {
-    checks.push_back(check(e.label, name, "completed", nullptr, nullptr, "fail",
-                           status + ": " + run["reason"].get<std::string>()));
+    checks.push_back(check(e.label, name, "completed", nullptr, nullptr, "fail", status + ": " + reason));
   } else {
     checks.push_back(check(e.label, name, "completed", nullptr, nullptr, "pass", ""));
   }
   for (const std::string& metric : known_metrics(s.type)) {
     const std::optional<double> bound = threshold_for(s, metric, e);
     if (!bound) continue;
-    if (status == "unavailable") {
-      checks.push_back(check(e.label, name, metric, nullptr, *bound, "skip", run["reason"]));
+    if (status == kUnsupported) {
+      checks.push_back(check(e.label, name, metric, nullptr, *bound, "skip", reason));
       continue;
     }
     if (status != "ok") {
-      checks.push_back(
-          check(e.label, name, metric, nullptr, *bound, "fail", "the run did not complete: " + status));
+      checks.push_back(check(e.label, name, metric, nullptr, *bound, "fail",
+                             "not measured: the run did not complete (" + status + ")"));
       continue;
     }
     if (run["unsupported"].contains(metric)) {
@@ -140,13 +151,13 @@ void add_checks(const ScenarioSpec& s, const EngineSpec& e, const Json& run, Jso
     }
     const double value = m[metric];
     std::string verdict = value <= *bound ? "pass" : "fail";
-    std::string reason;
+    std::string why;
     if (verdict == "pass" && kTrajectoryErrorMetrics.count(metric) && m.contains("reference_error") &&
         value < kUnresolvedFactor * m["reference_error"].get<double>()) {
       verdict = "unresolved";
-      reason = "within 3x the reference's own error; the engine agrees at least this well";
+      why = "within 3x the reference's own error; the engine agrees at least this well";
     }
-    checks.push_back(check(e.label, name, metric, value, *bound, verdict, reason));
+    checks.push_back(check(e.label, name, metric, value, *bound, verdict, why));
   }
 }
 
@@ -170,36 +181,54 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
     };
   };
 
-  // Phase 0: what each engine is (built on the suite's arm, isolated: a
-  // plugin that crashes while building is reported like any other failure).
+  // Phase 0: what each engine is, built on the suite's arm with its
+  // options, isolated: an engine that throws, crashes or hangs while it
+  // starts is a failure of that engine (its runs are not attempted and fail
+  // with the reason), never a skip. `status` is the start's outcome:
+  // ok, missing (not in this crossdyn), unsupported (the engine refuses the
+  // arm), or the job status of the failure (error, crashed, timeout).
   std::vector<Job> describe;
-  std::vector<const EngineSpec*> available;
+  std::vector<const EngineSpec*> built;
   Json engines = Json::array();
   for (const EngineSpec& e : suite.engines) {
     if (!Registry::instance().find(e.id.substr(0, e.id.find(':')))) continue;
     describe.push_back({e.label, [&suite, &e] { return describe_engine(suite, e).dump(); }});
-    available.push_back(&e);
+    built.push_back(&e);
   }
   const std::vector<JobOutcome> described = run_isolated(describe, jobs, suite.timeout, progress("engines"));
   std::set<std::string> usable;
+  std::map<std::string, std::pair<std::string, std::string>> not_usable;  // label -> run status, reason
   for (const EngineSpec& e : suite.engines) {
     Json j{{"label", e.label}, {"id", e.id}, {"options", e.options}};
-    const auto it = std::find(available.begin(), available.end(), &e);
-    if (it == available.end()) {
-      j["available"] = false;
-      j["reason"] = "engine not built in this crossdyn (see the configure summary)";
+    if (e.optional) j["optional"] = true;
+    const auto it = std::find(built.begin(), built.end(), &e);
+    std::string status, reason, run_status;
+    if (it == built.end()) {
+      const bool allowed = e.optional || options.allow_missing;
+      status = "missing";
+      run_status = allowed ? kMissingAllowed : "not built";
+      j["missing_allowed"] = allowed;
+      reason = "engine not built in this crossdyn (configure summary); ";
+      reason += allowed ? (e.optional ? "allowed: the suite marks it optional" : "allowed by --allow-missing")
+                        : "allow with `optional: true` or --allow-missing";
     } else {
-      const JobOutcome& o = described[static_cast<std::size_t>(it - available.begin())];
-      j["available"] = o.status == JobOutcome::Status::ok;
+      const JobOutcome& o = described[static_cast<std::size_t>(it - built.begin())];
+      status = to_string(o.status);
       if (o.status == JobOutcome::Status::ok) {
         const Json d = Json::parse(o.output);
         j["info"] = d["info"];
         j["capabilities"] = d["capabilities"];
         usable.insert(e.label);
+      } else if (o.status == JobOutcome::Status::unsupported) {
+        reason = o.reason;
       } else {
-        j["reason"] = std::string(to_string(o.status)) + ": " + o.reason;
+        reason = "the engine did not start: " + o.reason;
       }
     }
+    j["status"] = status;
+    j["available"] = status == "ok";
+    if (!reason.empty()) j["reason"] = reason;
+    if (status != "ok") not_usable[e.label] = {run_status.empty() ? status : run_status, reason};
     engines.push_back(j);
   }
 
@@ -257,9 +286,9 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
       if (slot.s != &s) continue;
       Json run{{"engine", slot.e->label}};
       if (!usable.count(slot.e->label)) {
-        run["status"] = "unavailable";
-        for (const auto& ej : engines)
-          if (ej["label"] == slot.e->label) run["reason"] = ej["reason"];
+        const auto& [status, reason] = not_usable.at(slot.e->label);
+        run["status"] = status;
+        run["reason"] = reason;
       } else {
         const JobOutcome& o = outcomes[next++];
         run["status"] = to_string(o.status);
@@ -276,7 +305,7 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
     }
     scenarios.push_back(sj);
   }
-  Json summary{{"pass", 0}, {"fail", 0}, {"skip", 0}, {"unresolved", 0}};
+  Json summary{{"pass", 0}, {"fail", 0}, {"skip", 0}, {"unresolved", 0}, {"missing", 0}};
   for (const auto& c : checks)
     summary[c["status"].get<std::string>()] = summary[c["status"].get<std::string>()].get<int>() + 1;
   return {{"format", "crossdyn-results/1"},

@@ -12,16 +12,20 @@
 namespace crossdyn::harness {
 
 struct RunOptions {
-  int jobs = 0;              // 0: the suite's setting, else one per core
-  bool progress = false;     // a progress line on stderr
-  std::string command_line;  // for the provenance block
+  int jobs = 0;                // 0: the suite's setting, else one per core
+  bool progress = false;       // a progress line on stderr
+  bool allow_missing = false;  // engines this crossdyn lacks are reported, not failed
+  std::string command_line;    // for the provenance block
 };
 
 Json run_suite(const Suite& suite, const RunOptions& options);
 
-// Check statuses: pass, fail, skip (capability not offered, engine not
-// built), unresolved (the engine's error is within the reference's own).
-// Exit status of validate: 1 if any check failed.
+// Check statuses (docs/metrics.md, "Checks"): pass; fail; skip (only what
+// the engine itself declares it does not offer: a capability, or a whole
+// run it refuses as Unsupported); unresolved (the engine's error is within
+// the reference's own); missing (the engine is not in this crossdyn and the
+// suite or --allow-missing allows that). Exit status of validate: 1 if any
+// check failed.
 bool any_failed(const Json& results);
 
 }  // namespace crossdyn::harness

@@ -22,9 +22,11 @@ namespace {
 namespace fs = std::filesystem;
 
 // Engines this project has adapters for: one of these missing from the build
-// is skipped with a reason; any other unknown name is a typo and an error.
-const std::set<std::string> kProjectEngines = {"analytic",     "mujoco",     "bullet",
-                                               "bullet-rigid", "bullet-f32", "ode"};
+// is reported missing (a failure unless allowed); any other unknown name is
+// a typo and an input error, unless the entry says `optional: true` (an
+// out-of-tree engine this machine may lack).
+const std::set<std::string> kProjectEngines = {"analytic", "mujoco", "bullet",  "bullet-rigid", "bullet-f32",
+                                               "ode",      "dart",   "simbody", "box2d"};
 
 struct Reader {
   std::string source;
@@ -154,7 +156,12 @@ Suite load_suite(const std::string& path) {
     YAML::Node id_node;
     id_node.reset(e);
     if (e.IsMap()) {
-      r.keys(e, where, {"id", "options", "label"});
+      r.keys(e, where, {"id", "options", "label", "optional"});
+      if (const YAML::Node o = e["optional"]) {
+        if (!o.IsScalar() || (o.Scalar() != "true" && o.Scalar() != "false"))
+          r.fail(o, where + ".optional", "must be true or false");
+        spec.optional = o.Scalar() == "true";
+      }
       if (!e["id"]) r.fail(e, where + ".id", "missing");
       id_node.reset(e["id"]);
       if (e["options"] && !e["options"].IsMap())
@@ -173,8 +180,8 @@ Suite load_suite(const std::string& path) {
       } catch (const InputError& ex) {
         r.fail(id_node, where, ex.what());
       }
-    } else if (kProjectEngines.count(id.name)) {
-      spec.id = id.str();  // not built here: its checks are skipped with that reason
+    } else if (kProjectEngines.count(id.name) || spec.optional) {
+      spec.id = id.str();  // not in this crossdyn: the run reports it missing
     } else {
       r.fail(id_node, where, "unknown engine '" + id.name + "' (see `crossdyn engines`)");
     }

@@ -17,6 +17,9 @@ struct EngineSpec {
   std::string id;                              // canonical NAME:VARIANT
   std::map<std::string, std::string> options;  // engine options
   std::string label;                           // unique display name (id, or id + options)
+  // `optional: true`: if this crossdyn lacks the engine, say so without
+  // failing the suite. Otherwise a missing engine fails its checks.
+  bool optional = false;
 };
 
 // metric -> engine key -> bound. Engine keys are tried in the order: label,
@@ -70,7 +73,8 @@ struct Suite {
 
 // Parses and validates a suite file; engine ids are checked against the
 // registry (unknown engine or variant is an InputError naming the line).
-// Engines not built in this crossdyn are kept, marked by `missing`.
+// Engines of this project (or `optional: true` ones) that this crossdyn does
+// not have are kept: the run reports them missing.
 Suite load_suite(const std::string& path);
 
 // The threshold for (metric, engine), if the suite sets one.

@@ -66,7 +66,7 @@ std::string with_unit(const std::string& key) {
 Mark mark_of(const std::string& status) {
   if (status == "pass") return Mark::pass;
   if (status == "fail") return Mark::fail;
-  if (status == "skip") return Mark::skip;
+  if (status == "skip" || status == "missing") return Mark::skip;
   if (status == "unresolved") return Mark::unresolved;
   return Mark::none;
 }
@@ -117,8 +117,9 @@ void summary(Document& doc, const Json& r) {
   }
   const Json& s = r["summary"];
   doc.paragraph("Checks: " + str(s, "pass", "0") + " pass, " + str(s, "fail", "0") + " fail, " +
-                str(s, "unresolved", "0") + " unresolved, " + str(s, "skip", "0") +
-                " skip. Each cell is measured / threshold and the verdict; \"unresolved\" means the engine's "
+                str(s, "unresolved", "0") + " unresolved, " + str(s, "skip", "0") + " skip" +
+                (str(s, "missing", "0") != "0" ? ", " + str(s, "missing") + " missing (allowed)" : "") +
+                ". Each cell is measured / threshold and the verdict; \"unresolved\" means the engine's "
                 "error is within 3× the reference's own error, so the reference cannot tell it from zero.");
   if (columns.empty())
     doc.paragraph(
@@ -177,7 +178,14 @@ void setup(Document& doc, const Json& r) {
   for (const Json& e : r["engines"]) {
     const Json info = e.value("info", Json::object());
     if (!e.value("available", false)) {
-      engines.rows.push_back({{str(e, "label")}, {"unavailable: " + str(e, "reason"), Mark::skip}});
+      // An engine that refused the arm (unsupported) or is allowed to be
+      // missing is greyed; one that failed to start, or is missing without
+      // leave, is a failure.
+      const std::string status = str(e, "status", "missing");
+      const bool excused =
+          status == "unsupported" || (status == "missing" && e.value("missing_allowed", false));
+      engines.rows.push_back(
+          {{str(e, "label")}, {status + ": " + str(e, "reason"), excused ? Mark::skip : Mark::fail}});
       continue;
     }
     engines.rows.push_back({{str(e, "label")},
@@ -291,7 +299,9 @@ Table metrics_table(const Json& sc) {
     const std::string status = str(run, "status");
     std::vector<Cell> row{
         {str(run, "engine")},
-        {status, status == "ok" ? Mark::none : (status == "unavailable" ? Mark::skip : Mark::fail),
+        {status,
+         status == "ok" ? Mark::none
+                        : (status == "unsupported" || status == "missing" ? Mark::skip : Mark::fail),
          str(run, "reason")}};
     const Json metrics = run.value("metrics", Json::object()),
                unsupported = run.value("unsupported", Json::object());

@@ -48,11 +48,13 @@ void write_junit(const Json& results, std::ostream& out) {
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   const Json& sum = results["summary"];
   out << "<testsuites name=\"crossdyn." << xml_escape(results["suite"]["name"]) << "\" tests=\""
-      << results["checks"].size() << "\" failures=\"" << sum["fail"] << "\" skipped=\"" << sum["skip"]
-      << "\">\n";
+      << results["checks"].size() << "\" failures=\"" << sum["fail"] << "\" skipped=\""
+      << sum["skip"].get<int>() + sum.value("missing", 0) << "\">\n";
   for (const auto& [engine, checks] : by_engine) {
     int failures = 0, skipped = 0;
-    for (const Json* c : checks) failures += (*c)["status"] == "fail", skipped += (*c)["status"] == "skip";
+    for (const Json* c : checks)
+      failures += (*c)["status"] == "fail",
+          skipped += (*c)["status"] == "skip" || (*c)["status"] == "missing";
     out << "  <testsuite name=\"" << xml_escape(engine) << "\" tests=\"" << checks.size() << "\" failures=\""
         << failures << "\" skipped=\"" << skipped << "\">\n";
     for (const Json* c : checks) {
@@ -67,7 +69,7 @@ void write_junit(const Json& results, std::ostream& out) {
         out << "/>\n";
       } else if (status == "fail") {
         out << ">\n      <failure message=\"" << xml_escape(detail) << "\"/>\n    </testcase>\n";
-      } else if (status == "skip") {
+      } else if (status == "skip" || status == "missing") {
         out << ">\n      <skipped message=\"" << xml_escape(detail) << "\"/>\n    </testcase>\n";
       } else {  // unresolved: passes, with the reason kept
         out << ">\n      <system-out>" << xml_escape("unresolved: " + detail)
@@ -99,7 +101,9 @@ void write_table(const Json& results, std::ostream& out) {
   const Json& s = results["summary"];
   out << "\n"
       << s["pass"] << " passed, " << s["fail"] << " failed, " << s["skip"] << " skipped, " << s["unresolved"]
-      << " unresolved\n";
+      << " unresolved";
+  if (s.value("missing", 0) > 0) out << ", " << s["missing"] << " missing (allowed)";
+  out << "\n";
 }
 
 }  // namespace crossdyn::results

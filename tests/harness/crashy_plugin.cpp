@@ -1,6 +1,8 @@
 // A deliberately misbehaving engine plugin for the harness's isolation
 // tests: on its first step it aborts, dereferences null, calls exit(),
-// hangs, or throws, by variant. Never installed; tests load it through
+// hangs, or throws, by variant; `build_throw` throws while building the arm
+// (as an engine rejecting a model would), `build_unsupported` declares the
+// arm unsupported. Never installed; tests load it through
 // CROSSDYN_PLUGIN_PATH.
 #include <chrono>
 #include <cstdlib>
@@ -17,6 +19,8 @@ using Vector = Eigen::VectorXd;
 class CrashyEngine final : public crossdyn::Engine {
  public:
   CrashyEngine(const Arm& arm, const EngineConfig& config) : Engine(arm, config), variant_(config.variant) {
+    if (variant_ == "build_throw") throw crossdyn::EngineError("crashy: the engine rejected the model");
+    if (variant_ == "build_unsupported") throw crossdyn::Unsupported("crashy: declines every arm on purpose");
     q_ = qd_ = Vector::Zero(arm.dof());
   }
   crossdyn::EngineInfo info() const override {
@@ -61,7 +65,10 @@ class CrashyEngine final : public crossdyn::Engine {
 class CrashyPlugin final : public crossdyn::Plugin {
  public:
   std::vector<crossdyn::EngineEntry> engines() const override {
-    return {{"crashy", "abort", {"abort", "segv", "exit", "hang", "throw"}, "misbehaves on purpose (tests)"}};
+    return {{"crashy",
+             "abort",
+             {"abort", "segv", "exit", "hang", "throw", "build_throw", "build_unsupported"},
+             "misbehaves on purpose (tests)"}};
   }
   std::unique_ptr<crossdyn::Engine> create(const std::string&, const Arm& arm,
                                            const EngineConfig& config) const override {

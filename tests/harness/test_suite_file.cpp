@@ -109,6 +109,17 @@ TEST_F(SuiteFile, DuplicateEngine) {
 TEST_F(SuiteFile, MissingModel) {
   EXPECT_THAT(error_of(good_with("model: ", "modl: ")), HasSubstr("s.yaml:2: modl: unknown key"));
 }
+TEST_F(SuiteFile, OptionalEngines) {
+  // An unknown engine is a typo (exit 2) unless the suite marks it optional.
+  const Suite s = load_suite(
+      write(good_with("  - analytic:rk4\n", "  - analytic:rk4\n  - {id: myengine:fast, optional: true}\n")));
+  ASSERT_EQ(s.engines.size(), 3u);
+  EXPECT_TRUE(s.engines[1].optional);
+  EXPECT_EQ(s.engines[1].id, "myengine:fast");
+  EXPECT_FALSE(s.engines[0].optional);
+  EXPECT_THAT(error_of(good_with("  - analytic:rk4\n", "  - {id: analytic:rk4, optional: maybe}\n")),
+              HasSubstr("s.yaml:4: engines[0].optional: must be true or false"));
+}
 TEST_F(SuiteFile, UnreadableFile) { EXPECT_THROW(load_suite("/nonexistent/suite.yaml"), InputError); }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -104,6 +105,115 @@ TEST_F(Validate, ACrashingEngineFailsAloneWithItsReason) {
   EXPECT_THAT(r.out, HasSubstr("error: crashy: thrown on purpose"));
   const std::regex ok("analytic:rk4 +free_swing +trajectory_max_error +\\S+ +1e-08 +pass");
   EXPECT_TRUE(std::regex_search(r.out, ok)) << r.out;
+}
+
+// The CI gate (docs/metrics.md, "Checks"): an engine that does not start is
+// a failure with its reason, in the table, results.json, JUnit and report.
+TEST_F(Validate, EnginesThatFailToStartFailTheSuite) {
+  ::setenv("CROSSDYN_PLUGIN_PATH", CROSSDYN_TEST_PLUGIN_DIR, 1);
+  const std::string junit = (dir / "junit.xml").string();
+  const CommandResult r = run_crossdyn("validate " + kSrc + "/tests/harness/data/failing_start.yaml --out " +
+                                       dir.string() + " --junit " + junit);
+  ::unsetenv("CROSSDYN_PLUGIN_PATH");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  // The table names each engine's reason on its `completed` line.
+  auto completed = [&](const std::string& label) {
+    const std::regex re(std::regex_replace(label, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                        R"( +free_swing +completed +- +- +(\S+) +\((.*)\))");
+    std::smatch m;
+    return std::regex_search(r.out, m, re) ? m[1].str() + " " + m[2].str() : std::string("(no line)");
+  };
+  EXPECT_THAT(completed("mujoco:euler bogus=1"), HasSubstr("FAIL error: the engine did not start: mujoco: "
+                                                           "unknown option 'bogus'"));
+  EXPECT_THAT(completed("ode:quickstep iterations=-5"), HasSubstr("FAIL error: the engine did not start"));
+  EXPECT_THAT(completed("ode:quickstep iterations=-5"), HasSubstr("iterations"));
+  EXPECT_THAT(completed("crashy:build_throw"),
+              HasSubstr("FAIL error: the engine did not start: crashy: the engine rejected the model"));
+  // Declining the arm is the engine's declaration, not a failure.
+  EXPECT_THAT(completed("crashy:build_unsupported"), HasSubstr("skip crashy: declines every arm on purpose"));
+  // Thresholds of an engine that did not run are failures too, not skips.
+  EXPECT_TRUE(std::regex_search(
+      r.out, std::regex(R"(mujoco:euler bogus=1 +free_swing +trajectory_max_error +- +1e-08 +FAIL)")));
+  EXPECT_TRUE(std::regex_search(
+      r.out, std::regex(R"(analytic:rk4 +free_swing +trajectory_max_error +\S+ +1e-08 +pass)")))
+      << r.out;
+
+  const auto results = nlohmann::json::parse(slurp((dir / "results.json").string()));
+  std::map<std::string, std::string> status;
+  for (const auto& e : results["engines"]) status[e["label"]] = e["status"];
+  EXPECT_EQ(status["mujoco:euler bogus=1"], "error");
+  EXPECT_EQ(status["ode:quickstep iterations=-5"], "error");
+  EXPECT_EQ(status["crashy:build_throw"], "error");
+  EXPECT_EQ(status["crashy:build_unsupported"], "unsupported");
+  EXPECT_EQ(status["analytic:rk4"], "ok");
+  EXPECT_EQ(results["summary"]["fail"].get<int>(), 6) << "3 engines x (completed + 1 threshold)";
+  EXPECT_EQ(results["summary"]["skip"].get<int>(), 2) << "the declining engine's two checks";
+
+  const std::string xml = slurp(junit);
+  EXPECT_EQ(count(xml, "<failure"), 6);
+  EXPECT_THAT(xml, HasSubstr("the engine did not start: mujoco: unknown option &apos;bogus&apos;"));
+
+  // The report shows it too.
+  const std::string rep = (dir / "report").string();
+  const CommandResult rr =
+      run_crossdyn("report --out " + rep + " --results " + (dir / "results.json").string());
+  EXPECT_EQ(rr.status, 0) << rr.err;
+  const std::string md = slurp(rep + "/report.md");
+  EXPECT_THAT(md, HasSubstr("the engine did not start: crashy: the engine rejected the model"));
+  EXPECT_THAT(slurp(rep + "/index.html"), HasSubstr("the engine did not start: mujoco: unknown option"));
+}
+
+// A crossdyn whose plugins folder lacks an engine the suite lists: a copy of
+// the executable beside a plugins/ folder holding only the analytic plugin.
+class MissingEngine : public Validate {
+ protected:
+  void SetUp() override {
+    Validate::SetUp();
+    fs::create_directories(dir / "bin" / "plugins");
+    fs::copy_file(CROSSDYN_EXE, dir / "bin" / "crossdyn");
+    const fs::path plugins = fs::path(CROSSDYN_EXE).parent_path() / "plugins";
+    fs::create_symlink(plugins / "crossdyn-analytic.so", dir / "bin" / "plugins" / "crossdyn-analytic.so");
+  }
+  CommandResult run(const std::string& args) {
+    const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
+    const int raw =
+        std::system(((dir / "bin" / "crossdyn").string() + " " + args + " >" + out + " 2>" + err).c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw), slurp(out), slurp(err)};
+  }
+};
+
+TEST_F(MissingEngine, FailsUnlessAllowed) {
+  const std::string suite = kSrc + "/tests/harness/data/missing_engine.yaml";
+  const CommandResult r = run("validate " + suite + " --out " + dir.string());
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_TRUE(std::regex_search(
+      r.out, std::regex(R"(mujoco:rk4 +free_swing +completed +- +- +FAIL +\(not built: engine not built)")))
+      << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--allow-missing"));
+  const auto results = nlohmann::json::parse(slurp((dir / "results.json").string()));
+  EXPECT_EQ(results["engines"][1]["status"], "missing");
+  EXPECT_FALSE(results["engines"][1]["missing_allowed"].get<bool>());
+
+  const CommandResult allowed =
+      run("validate " + suite + " --allow-missing --junit " + (dir / "j.xml").string());
+  EXPECT_EQ(allowed.status, 0) << allowed.out << allowed.err;
+  EXPECT_TRUE(std::regex_search(
+      allowed.out,
+      std::regex(
+          R"(mujoco:rk4 +free_swing +completed +- +- +missing +\(engine not built.*allowed by --allow-missing)")))
+      << allowed.out;
+  EXPECT_THAT(allowed.out, HasSubstr("1 missing (allowed)"));
+  EXPECT_THAT(slurp((dir / "j.xml").string()),
+              HasSubstr("<skipped message=\"measured -, threshold -: engine not built"));
+}
+
+TEST_F(MissingEngine, OptionalEntryIsReportedNotFailed) {
+  const CommandResult r = run("validate " + kSrc + "/tests/harness/data/missing_optional.yaml");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_TRUE(std::regex_search(
+      r.out,
+      std::regex(R"(mujoco:rk4 +free_swing +completed +- +- +missing +\(.*the suite marks it optional)")))
+      << r.out;
 }
 
 TEST_F(Validate, DampedSuitePasses) {
