@@ -33,19 +33,30 @@ add_library(crossdyn_analytic STATIC
 target_include_directories(crossdyn_analytic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crossdyn_analytic PUBLIC crossdyn_interface PRIVATE Boost::headers crossdyn_warnings)
 
-# Everything the CLI needs above the model: CSV, plugin registry.
+# Scenario types, one file each (src/harness/scenarios/, registered in its
+# registry.cpp): a new type's file is picked up without editing this list.
+file(GLOB CROSSDYN_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/scenarios/*.cpp)
+
+# Everything the CLI needs above the model: CSV, plugin registry, results, harness.
 add_library(crossdyn_core STATIC
   io/csv.cpp
   io/files.cpp
   engine/registry.cpp
   results/engine_json.cpp
+  results/document.cpp
   results/junit.cpp
+  harness/suite_reader.cpp
   harness/suite.cpp
+  harness/scenario.cpp
+  harness/figure_spec.cpp
   harness/trajectory.cpp
+  harness/trajectory_scenario.cpp
+  harness/references.cpp
+  harness/kinematics.cpp
   harness/metrics.cpp
   harness/jobs.cpp
-  harness/scenarios.cpp
-  harness/run_suite.cpp)
+  harness/run_suite.cpp
+  ${CROSSDYN_SCENARIO_SOURCES})
 target_include_directories(crossdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crossdyn_core PUBLIC crossdyn_model crossdyn_analytic nlohmann_json::nlohmann_json
                                            ${CMAKE_DL_LIBS}

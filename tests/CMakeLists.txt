@@ -64,5 +64,10 @@ foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
 endforeach()
 gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# results_match OLD NEW: two results.json measure the same, volatile fields
+# stripped (tests/harness/results_match.cpp; docs/results-format.md).
+add_executable(results_match harness/results_match.cpp)
+target_link_libraries(results_match PRIVATE crossdyn_core crossdyn_warnings)
+
 # Reports: links exist, HTML self-contained, plots labelled (tests/report/).
 add_subdirectory(report)

@@ -13,6 +13,7 @@
 #include "crossdyn/version.hpp"
 #include "engine/registry.hpp"
 #include "harness/jobs.hpp"
+#include "results/document.hpp"
 
 namespace crossdyn::harness {
 namespace {
@@ -20,9 +21,6 @@ namespace {
 // A trajectory error within this many reference errors cannot be told from
 // zero by this reference: such checks are "unresolved", not "pass".
 constexpr double kUnresolvedFactor = 3.0;
-
-const std::set<std::string> kTrajectoryErrorMetrics = {"trajectory_max_error", "trajectory_final_error",
-                                                       "finest_error"};
 
 std::string now_utc() {
   char buf[32];
@@ -48,45 +46,27 @@ Json provenance(const Suite& suite, const RunOptions& o, int jobs) {
           {"command", o.command_line}};
 }
 
-Json model_json(const Suite& suite) {
+Json model_json(const SuiteModel& m) {
   Json links = Json::array();
-  for (const Link& l : suite.arm.links)
+  for (const Link& l : m.arm.links)
     links.push_back({{"length", l.length},
                      {"width", l.width},
                      {"height", l.height},
                      {"mass", l.mass},
                      {"damping", l.damping},
+                     {"axis", l.axis},
+                     {"ixx", l.ixx()},
+                     {"iyy", l.iyy()},
                      {"izz", l.izz()}});
-  return {{"name", suite.arm.name},
-          {"file", suite.model_path},
-          {"gravity", suite.arm.gravity},
-          {"links", links},
-          {"energy_scale", suite.arm.energy_scale()}};
+  return {{"name", m.name},           {"file", m.file},
+          {"gravity", m.arm.gravity}, {"planar", m.arm.is_planar()},
+          {"links", links},           {"energy_scale", m.arm.energy_scale()}};
 }
 
-Json scenario_params(const ScenarioSpec& s) {
-  Json p{{"type", to_string(s.type)}};
-  if (s.type == ScenarioType::inverse_dynamics) {
-    p["states"] = s.states;
-    p["seed"] = s.seed;
-    return p;
-  }
-  if (s.base != s.type) p["base"] = to_string(s.base);
-  p["q0"] = s.q0;
-  p["qd0"] = s.qd0;
-  if (s.type == ScenarioType::timestep_sweep)
-    p["dts"] = s.dts;
-  else
-    p["dt"] = s.dt;
-  p["duration"] = s.duration;
-  p["sample_interval"] = s.sample_interval;
-  p["divergence_threshold"] = s.divergence_threshold;
-  if (s.base == ScenarioType::driven) {
-    p["torque_amplitude"] = s.torque_amplitude;
-    p["torque_frequency"] = s.torque_frequency;
-    p["torque_phase"] = s.torque_phase;
-  }
-  return p;
+Json describe_engine(const EngineSpec& e, const Arm& arm) {
+  auto engine = registry_engines()(e.id, e.options, arm, 1e-3);
+  return {{"info", results::to_json(engine->info())},
+          {"capabilities", results::to_json(engine->capabilities())}};
 }
 
 Json thresholds_json(const ScenarioSpec& s) {
@@ -95,11 +75,31 @@ Json thresholds_json(const ScenarioSpec& s) {
   return t;
 }
 
-Json check(const std::string& engine, const std::string& scenario, const std::string& metric,
-           const Json& measured, const Json& threshold, const std::string& status,
+Json metric_info_json(const ScenarioType& t) {
+  Json out = Json::array();
+  for (const MetricInfo& m : t.metrics) {
+    Json j{{"name", m.name}, {"unit", m.unit}, {"what", m.what}, {"checkable", m.checkable}};
+    if (m.timing) j["timing"] = true;
+    if (!m.resolved_by.empty()) j["resolved_by"] = m.resolved_by;
+    out.push_back(j);
+  }
+  return out;
+}
+
+// The run fields measured on the clock (docs/results-format.md, "volatile").
+Json volatile_json(const ScenarioType& t) {
+  Json out = Json::array({"wall_seconds"});
+  for (const MetricInfo& m : t.metrics)
+    if (m.timing) out.push_back("metrics." + m.name);
+  for (const std::string& s : t.timing_series) out.push_back("series." + s);
+  return out;
+}
+
+Json check(const std::string& engine, const std::string& model, const std::string& scenario,
+           const std::string& metric, const Json& measured, const Json& threshold, const std::string& status,
            const std::string& reason) {
-  return {{"engine", engine},       {"scenario", scenario}, {"metric", metric}, {"measured", measured},
-          {"threshold", threshold}, {"status", status},     {"reason", reason}};
+  return {{"engine", engine},     {"model", model},         {"scenario", scenario}, {"metric", metric},
+          {"measured", measured}, {"threshold", threshold}, {"status", status},     {"reason", reason}};
 }
 
 // Run statuses that are not failures of the engine: it declared the run
@@ -107,59 +107,72 @@ Json check(const std::string& engine, const std::string& scenario, const std::st
 constexpr const char* kUnsupported = "unsupported";
 constexpr const char* kMissingAllowed = "missing";
 
-// The checks of one engine x scenario run.
-void add_checks(const ScenarioSpec& s, const EngineSpec& e, const Json& run, Json& checks) {
+// The checks of one engine x scenario x model run.
+void add_checks(const ScenarioSpec& s, const std::string& model, const EngineSpec& e, const Json& run,
+                Json& checks) {
   const std::string status = run["status"];
   const std::string name = s.name;
   const std::string reason = run.value("reason", "");
+  auto add = [&](const std::string& metric, const Json& measured, const Json& bound,
+                 const std::string& verdict, const std::string& why) {
+    checks.push_back(check(e.label, model, name, metric, measured, bound, verdict, why));
+  };
   // Every run is a check of its own: it completed. A missing engine that is
   // allowed to be missing gets that one line and nothing else.
   if (status == kMissingAllowed) {
-    checks.push_back(check(e.label, name, "completed", nullptr, nullptr, "missing", reason));
+    add("completed", nullptr, nullptr, "missing", reason);
     return;
   }
-  if (status == kUnsupported) {
-    checks.push_back(check(e.label, name, "completed", nullptr, nullptr, "skip", reason));
-  } else if (status != "ok") {
-    checks.push_back(check(e.label, name, "completed", nullptr, nullptr, "fail", status + ": " + reason));
-  } else {
-    checks.push_back(check(e.label, name, "completed", nullptr, nullptr, "pass", ""));
-  }
-  for (const std::string& metric : known_metrics(s.type)) {
+  if (status == kUnsupported)
+    add("completed", nullptr, nullptr, "skip", reason);
+  else if (status != "ok")
+    add("completed", nullptr, nullptr, "fail", status + ": " + reason);
+  else
+    add("completed", nullptr, nullptr, "pass", "");
+  for (const MetricInfo& info : s.type->metrics) {
+    const std::string& metric = info.name;
+    if (!info.checkable) continue;
     const std::optional<double> bound = threshold_for(s, metric, e);
     if (!bound) continue;
     if (status == kUnsupported) {
-      checks.push_back(check(e.label, name, metric, nullptr, *bound, "skip", reason));
+      add(metric, nullptr, *bound, "skip", reason);
       continue;
     }
     if (status != "ok") {
-      checks.push_back(check(e.label, name, metric, nullptr, *bound, "fail",
-                             "not measured: the run did not complete (" + status + ")"));
+      add(metric, nullptr, *bound, "fail", "not measured: the run did not complete (" + status + ")");
       continue;
     }
     if (run["unsupported"].contains(metric)) {
-      checks.push_back(check(e.label, name, metric, nullptr, *bound, "skip", run["unsupported"][metric]));
+      add(metric, nullptr, *bound, "skip", run["unsupported"][metric]);
       continue;
     }
     const Json& m = run["metrics"];
-    if (!m.contains(metric)) continue;  // not measured for this scenario's base (e.g. momentum when driven)
+    if (!m.contains(metric)) continue;  // not measured in this run (joint separation in reduced coordinates)
     if (m[metric].is_null()) {
       std::string why = "not measurable in this run";
       if (run.contains("notes") && !run["notes"].empty()) why = run["notes"][0];
-      checks.push_back(check(e.label, name, metric, nullptr, *bound, "fail", why));
+      add(metric, nullptr, *bound, "fail", why);
       continue;
     }
     const double value = m[metric];
     std::string verdict = value <= *bound ? "pass" : "fail";
     std::string why;
-    if (verdict == "pass" && kTrajectoryErrorMetrics.count(metric) && m.contains("reference_error") &&
-        value < kUnresolvedFactor * m["reference_error"].get<double>()) {
+    const std::string& own = info.resolved_by;
+    if (verdict == "pass" && !own.empty() && m.contains(own) && m[own].is_number() &&
+        value < kUnresolvedFactor * m[own].get<double>()) {
       verdict = "unresolved";
       why = "within 3x the reference's own error; the engine agrees at least this well";
     }
-    checks.push_back(check(e.label, name, metric, value, *bound, verdict, why));
+    add(metric, value, *bound, verdict, why);
   }
 }
+
+// How an engine's start went on one model.
+struct Start {
+  std::string status;      // ok, missing, unsupported, error, crashed, timeout
+  std::string reason;      // why it is not ok
+  std::string run_status;  // what its runs on that model say when not ok
+};
 
 }  // namespace
 
@@ -180,138 +193,199 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
       std::fflush(stderr);
     };
   };
+  const bool several_models = suite.models.size() > 1;
 
-  // Phase 0: what each engine is, built on the suite's arm with its
-  // options, isolated: an engine that throws, crashes or hangs while it
-  // starts is a failure of that engine (its runs are not attempted and fail
-  // with the reason), never a skip. `status` is the start's outcome:
-  // ok, missing (not in this crossdyn), unsupported (the engine refuses the
-  // arm), or the job status of the failure (error, crashed, timeout).
+  // Phase 0: what each engine is, built on each model with its options,
+  // isolated: an engine that throws, crashes or hangs while it starts is a
+  // failure of that engine on that model (its runs there are not attempted
+  // and fail with the reason), never a skip. A start's status: ok, missing
+  // (not in this crossdyn), unsupported (the engine refuses the arm), or the
+  // job status of the failure (error, crashed, timeout).
   std::vector<Job> describe;
-  std::vector<const EngineSpec*> built;
-  Json engines = Json::array();
+  std::vector<std::pair<const EngineSpec*, const SuiteModel*>> described_on;
   for (const EngineSpec& e : suite.engines) {
     if (!Registry::instance().find(e.id.substr(0, e.id.find(':')))) continue;
-    describe.push_back({e.label, [&suite, &e] { return describe_engine(suite, e).dump(); }});
-    built.push_back(&e);
+    for (const SuiteModel& m : suite.models) {
+      describe.push_back({e.label + (several_models ? " on " + m.name : ""),
+                          [&e, &m] { return describe_engine(e, m.arm).dump(); }});
+      described_on.push_back({&e, &m});
+    }
   }
   const std::vector<JobOutcome> described = run_isolated(describe, jobs, suite.timeout, progress("engines"));
-  std::set<std::string> usable;
-  std::map<std::string, std::pair<std::string, std::string>> not_usable;  // label -> run status, reason
+  std::map<std::pair<std::string, std::string>, Start> starts;  // (label, model) -> start
+  Json engines = Json::array();
   for (const EngineSpec& e : suite.engines) {
     Json j{{"label", e.label}, {"id", e.id}, {"options", e.options}};
     if (e.optional) j["optional"] = true;
-    const auto it = std::find(built.begin(), built.end(), &e);
-    std::string status, reason, run_status;
-    if (it == built.end()) {
-      const bool allowed = e.optional || options.allow_missing;
-      status = "missing";
-      run_status = allowed ? kMissingAllowed : "not built";
-      j["missing_allowed"] = allowed;
-      reason = "engine not built in this crossdyn (configure summary); ";
-      reason += allowed ? (e.optional ? "allowed: the suite marks it optional" : "allowed by --allow-missing")
-                        : "allow with `optional: true` or --allow-missing";
-    } else {
-      const JobOutcome& o = described[static_cast<std::size_t>(it - built.begin())];
-      status = to_string(o.status);
-      if (o.status == JobOutcome::Status::ok) {
-        const Json d = Json::parse(o.output);
-        j["info"] = d["info"];
-        j["capabilities"] = d["capabilities"];
-        usable.insert(e.label);
-      } else if (o.status == JobOutcome::Status::unsupported) {
-        reason = o.reason;
+    const bool built =
+        std::any_of(described_on.begin(), described_on.end(), [&e](const auto& d) { return d.first == &e; });
+    Json by_model = Json::array();
+    Json first_ok;
+    const Start* first_bad = nullptr;
+    const SuiteModel* first_bad_model = nullptr;
+    for (const SuiteModel& m : suite.models) {
+      Start st;
+      if (!built) {
+        const bool allowed = e.optional || options.allow_missing;
+        st.status = "missing";
+        st.run_status = allowed ? kMissingAllowed : "not built";
+        j["missing_allowed"] = allowed;
+        st.reason = "engine not built in this crossdyn (configure summary); ";
+        st.reason +=
+            allowed ? (e.optional ? "allowed: the suite marks it optional" : "allowed by --allow-missing")
+                    : "allow with `optional: true` or --allow-missing";
       } else {
-        reason = "the engine did not start: " + o.reason;
+        const auto it = std::find(described_on.begin(), described_on.end(), std::pair{&e, &m});
+        const JobOutcome& o = described[static_cast<std::size_t>(it - described_on.begin())];
+        st.status = to_string(o.status);
+        if (o.status == JobOutcome::Status::ok) {
+          if (first_ok.is_null()) first_ok = Json::parse(o.output);
+        } else if (o.status == JobOutcome::Status::unsupported) {
+          st.reason = o.reason;
+        } else {
+          st.reason = "the engine did not start: " + o.reason;
+        }
+        st.run_status = st.status;
       }
+      Json bm{{"model", m.name}, {"status", st.status}};
+      if (!st.reason.empty()) bm["reason"] = st.reason;
+      by_model.push_back(bm);
+      const Start& stored = starts[{e.label, m.name}] = st;
+      if (st.status != "ok" && !first_bad) first_bad = &stored, first_bad_model = &m;
     }
-    j["status"] = status;
-    j["available"] = status == "ok";
-    if (!reason.empty()) j["reason"] = reason;
-    if (status != "ok") not_usable[e.label] = {run_status.empty() ? status : run_status, reason};
+    // The engine's status: ok if it started on every model, else its first
+    // model's that did not (named when there are several).
+    j["status"] = first_bad ? first_bad->status : "ok";
+    j["available"] = !first_ok.is_null();
+    if (first_bad && !first_bad->reason.empty())
+      j["reason"] =
+          (several_models ? "on model " + first_bad_model->name + ": " : std::string()) + first_bad->reason;
+    if (!first_ok.is_null()) {
+      j["info"] = first_ok["info"];
+      j["capabilities"] = first_ok["capabilities"];
+    }
+    j["by_model"] = by_model;
     engines.push_back(j);
   }
 
   // Phase 1: references, in parallel, each isolated too.
+  struct Needed {
+    const ScenarioSpec* s;
+    const SuiteModel* m;
+    double dt;
+  };
+  std::vector<Needed> needed;
   std::vector<Job> ref_jobs;
-  const auto needed = needed_references(suite);
-  for (const auto& [s, dt] : needed)
-    ref_jobs.push_back(
-        {s->name, [&suite, s = s, dt = dt] { return to_json(compute_reference(suite, *s, dt)).dump(); }});
+  for (const ScenarioSpec& s : suite.scenarios)
+    for (const std::string& model : s.models)
+      for (double dt : s.scenario->reference_dts()) {
+        const Needed n{&s, &suite.model(model), dt};
+        needed.push_back(n);
+        ref_jobs.push_back(
+            {s.name + (several_models ? " on " + model : ""), [n] {
+               return to_json(compute_reference(n.s->scenario->reference_trajectory(*n.m, n.dt))).dump();
+             }});
+      }
   const std::vector<JobOutcome> ref_out = run_isolated(ref_jobs, jobs, suite.timeout, progress("references"));
-  References refs;
+  std::map<std::pair<std::string, std::string>, ReferenceSet> refs;  // (scenario, model) -> references
   for (std::size_t i = 0; i < needed.size(); ++i) {
     if (ref_out[i].status != JobOutcome::Status::ok)
-      throw EngineError("the reference for scenario " + needed[i].first->name +
+      throw EngineError("the reference for scenario " + needed[i].s->name +
+                        (several_models ? " on model " + needed[i].m->name : "") +
                         " failed: " + ref_out[i].reason);
-    refs.by_scenario_dt[{needed[i].first->name, needed[i].second}] =
+    refs[{needed[i].s->name, needed[i].m->name}].by_dt[needed[i].dt] =
         reference_from_json(Json::parse(ref_out[i].output));
   }
+  static const ReferenceSet kNoReferences;
+  auto references_of = [&refs](const std::string& s, const std::string& m) -> const ReferenceSet& {
+    const auto it = refs.find({s, m});
+    return it == refs.end() ? kNoReferences : it->second;
+  };
 
-  // Phase 2: every engine x scenario.
+  // Phase 2: every engine x scenario x model.
   struct Slot {
     const ScenarioSpec* s;
+    const SuiteModel* m;
     const EngineSpec* e;
   };
   std::vector<Slot> slots;
   std::vector<Job> run_jobs;
+  const EngineFactory factory = registry_engines();
   for (const ScenarioSpec& s : suite.scenarios)
-    for (const EngineSpec& e : suite.engines) {
-      if (!s.engines.empty() && std::find(s.engines.begin(), s.engines.end(), e.label) == s.engines.end())
-        continue;
-      slots.push_back({&s, &e});
-      if (usable.count(e.label))
-        run_jobs.push_back({e.label + " " + s.name,
-                            [&suite, &s, &e, &refs] { return run_scenario(suite, s, e, refs).dump(); }});
-    }
+    for (const std::string& model : s.models)
+      for (const EngineSpec& e : suite.engines) {
+        if (!s.engines.empty() && std::find(s.engines.begin(), s.engines.end(), e.label) == s.engines.end())
+          continue;
+        const SuiteModel& m = suite.model(model);
+        slots.push_back({&s, &m, &e});
+        if (starts.at({e.label, model}).status != "ok") continue;
+        const ReferenceSet& r = references_of(s.name, model);
+        run_jobs.push_back(
+            {e.label + " " + s.name + (several_models ? " on " + model : ""), [&s, &m, &e, &r, &factory] {
+               return s.scenario->run(RunContext{m, e, r, factory}).dump();
+             }});
+      }
   const std::vector<JobOutcome> outcomes = run_isolated(run_jobs, jobs, suite.timeout, progress("runs"));
 
   Json scenarios = Json::array(), checks = Json::array();
   std::size_t next = 0;
-  for (const ScenarioSpec& s : suite.scenarios) {
-    Json sj{{"name", s.name},
-            {"params", scenario_params(s)},
-            {"thresholds", thresholds_json(s)},
-            {"runs", Json::array()}};
-    Json references = Json::array();
-    for (const auto& [key, r] : refs.by_scenario_dt)
-      if (key.first == s.name)
-        references.push_back({{"dt", key.second},
+  for (const ScenarioSpec& s : suite.scenarios)
+    for (const std::string& model : s.models) {
+      const SuiteModel& m = suite.model(model);
+      Json params{{"type", s.type->name}};
+      params.update(s.scenario->params(m));
+      Json sj{{"name", s.name},
+              {"model", model},
+              {"params", params},
+              {"param_units", s.scenario->param_units()},
+              {"thresholds", thresholds_json(s)},
+              {"metric_info", metric_info_json(*s.type)},
+              {"headline", s.type->headline},
+              {"volatile", volatile_json(*s.type)},
+              {"figures", s.scenario->figures(m)}};
+      if (!s.type->table.is_null()) sj["table"] = s.type->table;
+      Json references = Json::array();
+      for (const auto& [dt, r] : references_of(s.name, model).by_dt)
+        references.push_back({{"dt", dt},
                               {"engine", "analytic:lagrange"},
                               {"tolerance", r.tolerance},
                               {"self_error", r.self_error},
+                              {"self_tip_error", r.self_tip_error},
                               {"t", r.trajectory.t}});
-    if (!references.empty()) sj["references"] = references;
-    for (const Slot& slot : slots) {
-      if (slot.s != &s) continue;
-      Json run{{"engine", slot.e->label}};
-      if (!usable.count(slot.e->label)) {
-        const auto& [status, reason] = not_usable.at(slot.e->label);
-        run["status"] = status;
-        run["reason"] = reason;
-      } else {
-        const JobOutcome& o = outcomes[next++];
-        run["status"] = to_string(o.status);
-        run["wall_seconds"] = o.wall_seconds;
-        if (o.status == JobOutcome::Status::ok) {
-          const Json parsed = Json::parse(o.output);
-          for (auto it = parsed.begin(); it != parsed.end(); ++it) run[it.key()] = it.value();
+      if (!references.empty()) sj["references"] = references;
+      sj["runs"] = Json::array();
+      for (const Slot& slot : slots) {
+        if (slot.s != &s || slot.m != &m) continue;
+        Json run{{"engine", slot.e->label}};
+        const Start& st = starts.at({slot.e->label, model});
+        if (st.status != "ok") {
+          run["status"] = st.run_status;
+          run["reason"] = st.reason;
         } else {
-          run["reason"] = o.reason;
+          const JobOutcome& o = outcomes[next++];
+          run["status"] = to_string(o.status);
+          run["wall_seconds"] = o.wall_seconds;
+          if (o.status == JobOutcome::Status::ok) {
+            const Json parsed = Json::parse(o.output);
+            for (auto it = parsed.begin(); it != parsed.end(); ++it) run[it.key()] = it.value();
+          } else {
+            run["reason"] = o.reason;
+          }
         }
+        add_checks(s, model, *slot.e, run, checks);
+        sj["runs"].push_back(run);
       }
-      add_checks(s, *slot.e, run, checks);
-      sj["runs"].push_back(run);
+      scenarios.push_back(sj);
     }
-    scenarios.push_back(sj);
-  }
   Json summary{{"pass", 0}, {"fail", 0}, {"skip", 0}, {"unresolved", 0}, {"missing", 0}};
   for (const auto& c : checks)
     summary[c["status"].get<std::string>()] = summary[c["status"].get<std::string>()].get<int>() + 1;
-  return {{"format", "crossdyn-results/1"},
+  Json models = Json::array();
+  for (const SuiteModel& m : suite.models) models.push_back(model_json(m));
+  return {{"format", results::kResultsFormat},
           {"suite", {{"name", suite.name}, {"file", suite.path}, {"sha1", suite.fingerprint}}},
           {"provenance", provenance(suite, options, jobs)},
-          {"model", model_json(suite)},
+          {"models", models},
           {"engines", engines},
           {"scenarios", scenarios},
           {"checks", checks},

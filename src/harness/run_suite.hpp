@@ -1,12 +1,11 @@
-// Runs a whole suite: engines described, references computed, every
-// engine x scenario job run in isolation and in parallel, and the suite's
-// thresholds turned into checks. Returns the results document
+// Runs a whole suite: engines described on each model, references computed,
+// every engine x scenario x model job run in isolation and in parallel, and
+// the suite's thresholds turned into checks. Returns the results document
 // (docs/results-format.md) that validate and report both read.
 #pragma once
 
 #include <string>
 
-#include "harness/scenarios.hpp"
 #include "harness/suite.hpp"
 
 namespace crossdyn::harness {

@@ -13,7 +13,7 @@
 
 #include "crossdyn/engine.hpp"
 #include "engine/registry.hpp"
-#include "harness/scenarios.hpp"
+#include "harness/suite_reader.hpp"
 #include "model/model_file.hpp"
 
 namespace crossdyn::harness {
@@ -28,71 +28,8 @@ namespace fs = std::filesystem;
 const std::set<std::string> kProjectEngines = {"analytic", "mujoco", "bullet",  "bullet-rigid", "bullet-f32",
                                                "ode",      "dart",   "simbody", "box2d"};
 
-struct Reader {
-  std::string source;
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& what) const {
-    std::ostringstream msg;
-    msg << source;
-    if (at.IsDefined() && at.Mark().line >= 0) msg << ":" << at.Mark().line + 1;
-    msg << ": " << field << ": " << what;
-    throw InputError(msg.str());
-  }
-  void keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed) const {
-    if (!map.IsMap()) fail(map, where, "must be a mapping");
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, where.empty() ? key : where + "." + key, "unknown key (allowed: " + list + ")");
-      }
-    }
-  }
-  double number(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(n, field, "must be a number");
-    double v = 0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, field, "'" + n.Scalar() + "' is not a number");
-    }
-    if (!std::isfinite(v)) fail(n, field, "must be finite");
-    return v;
-  }
-  double positive(const YAML::Node& n, const std::string& field) const {
-    const double v = number(n, field);
-    if (!(v > 0)) fail(n, field, "must be > 0");
-    return v;
-  }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsSequence()) fail(n, field, "must be a list of numbers");
-    std::vector<double> v;
-    for (std::size_t i = 0; i < n.size(); ++i)
-      v.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
-    return v;
-  }
-  std::string text(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar() || n.Scalar().empty()) fail(n, field, "must be a non-empty string");
-    return n.Scalar();
-  }
-};
-
-ScenarioType parse_type(const Reader& r, const YAML::Node& n, const std::string& field) {
-  const std::string t = r.text(n, field);
-  for (ScenarioType s :
-       {ScenarioType::inverse_dynamics, ScenarioType::free_swing, ScenarioType::driven,
-        ScenarioType::zero_gravity_spin, ScenarioType::timestep_sweep, ScenarioType::integrator_matched})
-    if (t == to_string(s)) return s;
-  r.fail(
-      n, field,
-      "unknown scenario type '" + t +
-          "' (inverse_dynamics, free_swing, driven, zero_gravity_spin, timestep_sweep, integrator_matched)");
-}
-
-bool is_trajectory(ScenarioType t) {
-  return t == ScenarioType::free_swing || t == ScenarioType::driven || t == ScenarioType::zero_gravity_spin;
-}
+// The keys of a scenario entry that this parser reads; the rest are its unit's.
+const std::set<std::string> kCommonScenarioKeys = {"name", "type", "engines", "models", "thresholds"};
 
 std::string sha1_hex(const std::string& bytes) {
   boost::uuids::detail::sha1 h;
@@ -104,18 +41,158 @@ std::string sha1_hex(const std::string& bytes) {
   return buf;
 }
 
+// `model: FILE` or `models: [FILE, ...]`, paths relative to the suite file.
+std::vector<SuiteModel> read_models(const Reader& r, const YAML::Node& root, const std::string& path) {
+  const YAML::Node one = root["model"], many = root["models"];
+  if (one && many) r.fail(many, "models", "give either model: or models:, not both");
+  if (!one && !many)
+    r.fail(root, "model", "missing (path of a model file relative to the suite, or models: [FILE, ...])");
+  std::vector<std::pair<YAML::Node, std::string>> entries;  // node, field
+  if (one) {
+    entries.push_back({one, "model"});
+  } else {
+    if (!many.IsSequence() || many.size() == 0)
+      r.fail(many, "models", "must be a non-empty list of model files (relative to the suite)");
+    for (std::size_t i = 0; i < many.size(); ++i)
+      entries.push_back({many[i], "models[" + std::to_string(i) + "]"});
+  }
+  std::vector<SuiteModel> models;
+  for (const auto& [node, field] : entries) {
+    SuiteModel m;
+    m.file = (fs::path(path).parent_path() / r.text(node, field)).lexically_normal().string();
+    try {
+      m.arm = load_arm_file(m.file);
+    } catch (const InputError& e) {
+      r.fail(node, field, e.what());
+    }
+    m.name = m.arm.name;
+    for (const SuiteModel& other : models)
+      if (other.name == m.name)
+        r.fail(node, field,
+               "model name '" + m.name + "' is already " + other.file +
+                   "'s (models are told apart by name: set `name:` in the model file)");
+    models.push_back(std::move(m));
+  }
+  return models;
+}
+
+EngineSpec read_engine(const Reader& r, const YAML::Node& e, const std::string& where) {
+  EngineSpec spec;
+  // (yaml-cpp nodes are references: assigning one would overwrite `e`.)
+  YAML::Node id_node;
+  id_node.reset(e);
+  if (e.IsMap()) {
+    r.keys(e, where, {"id", "options", "label", "optional"});
+    if (const YAML::Node o = e["optional"]) {
+      if (!o.IsScalar() || (o.Scalar() != "true" && o.Scalar() != "false"))
+        r.fail(o, where + ".optional", "must be true or false");
+      spec.optional = o.Scalar() == "true";
+    }
+    if (!e["id"]) r.fail(e, where + ".id", "missing");
+    id_node.reset(e["id"]);
+    if (e["options"] && !e["options"].IsMap())
+      r.fail(e["options"], where + ".options", "must map option names to values");
+  }
+  const std::string text = r.text(id_node, where);
+  EngineId id;
+  try {
+    id = EngineId::parse(text);
+  } catch (const InputError& ex) {
+    r.fail(id_node, where, ex.what());
+  }
+  if (Registry::instance().find(id.name)) {
+    try {
+      spec.id = Registry::instance().canonical(id);
+    } catch (const InputError& ex) {
+      r.fail(id_node, where, ex.what());
+    }
+  } else if (kProjectEngines.count(id.name) || spec.optional) {
+    spec.id = id.str();  // not in this crossdyn: the run reports it missing
+  } else {
+    r.fail(id_node, where, "unknown engine '" + id.name + "' (see `crossdyn engines`)");
+  }
+  if (e.IsMap() && e["options"])
+    for (const auto& kv : e["options"])
+      spec.options[kv.first.as<std::string>()] = kv.second.as<std::string>();
+  spec.label = spec.id;
+  for (const auto& [k, v] : spec.options) spec.label += " " + k + "=" + v;
+  if (e.IsMap() && e["label"]) spec.label = r.text(e["label"], where + ".label");
+  return spec;
+}
+
+// `engines: [label, ...]` of a scenario: labels, ids, or a bare engine name
+// (then its one option-less entry).
+std::vector<std::string> read_scenario_engines(const Reader& r, const YAML::Node& e, const std::string& field,
+                                               const Suite& suite) {
+  if (!e.IsSequence()) r.fail(e, field, "must be a list of engine labels");
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    const std::string label = r.text(e[k], field);
+    std::string resolved;
+    for (const EngineSpec& spec : suite.engines)
+      if (spec.label == label || spec.id == label ||
+          (label.find(':') == std::string::npos && spec.id.rfind(label + ":", 0) == 0 &&
+           spec.options.empty()))
+        resolved = spec.label;
+    if (resolved.empty()) r.fail(e[k], field, "'" + label + "' is not one of the suite's engines");
+    out.push_back(resolved);
+  }
+  return out;
+}
+
+std::vector<std::string> read_scenario_models(const Reader& r, const YAML::Node& m, const std::string& field,
+                                              const Suite& suite) {
+  if (!m.IsSequence() || m.size() == 0) r.fail(m, field, "must be a non-empty list of model names");
+  std::string names;
+  for (const SuiteModel& sm : suite.models) names += (names.empty() ? "" : ", ") + sm.name;
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    const std::string name = r.text(m[k], field);
+    bool known = false;
+    for (const SuiteModel& sm : suite.models) known |= sm.name == name;
+    if (!known) r.fail(m[k], field, "'" + name + "' is not one of the suite's models (" + names + ")");
+    if (std::find(out.begin(), out.end(), name) != out.end())
+      r.fail(m[k], field, "'" + name + "' listed twice");
+    out.push_back(name);
+  }
+  return out;
+}
+
+Thresholds read_thresholds(const Reader& r, const YAML::Node& t, const std::string& at,
+                           const ScenarioType& type) {
+  if (!t.IsMap()) r.fail(t, at + ".thresholds", "must map metric names to bounds");
+  Thresholds out;
+  for (const auto& kv : t) {
+    const std::string metric = kv.first.as<std::string>();
+    const std::string field = at + ".thresholds." + metric;
+    const MetricInfo* info = type.metric(metric);
+    if (!info || !info->checkable) {
+      std::string list;
+      for (const MetricInfo& m : type.metrics)
+        if (m.checkable) list += (list.empty() ? "" : ", ") + m.name;
+      r.fail(kv.first, field, "not a metric of " + type.name + " (" + list + ")");
+    }
+    // A bound is a number, or `none`: measured and reported, not checked.
+    auto bound = [&](const YAML::Node& v, const std::string& f) {
+      if (v.IsScalar() && v.Scalar() == "none") return std::numeric_limits<double>::quiet_NaN();
+      return r.number(v, f);
+    };
+    if (kv.second.IsMap()) {
+      for (const auto& ev : kv.second)
+        out[metric][ev.first.as<std::string>()] = bound(ev.second, field + "." + ev.first.as<std::string>());
+    } else {
+      out[metric]["default"] = bound(kv.second, field);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
-const char* to_string(ScenarioType t) {
-  switch (t) {
-    case ScenarioType::inverse_dynamics: return "inverse_dynamics";
-    case ScenarioType::free_swing: return "free_swing";
-    case ScenarioType::driven: return "driven";
-    case ScenarioType::zero_gravity_spin: return "zero_gravity_spin";
-    case ScenarioType::timestep_sweep: return "timestep_sweep";
-    case ScenarioType::integrator_matched: return "integrator_matched";
-  }
-  return "?";
+const SuiteModel& Suite::model(const std::string& model_name) const {
+  for (const SuiteModel& m : models)
+    if (m.name == model_name) return m;
+  throw std::logic_error("no model " + model_name + " in suite " + name);
 }
 
 Suite load_suite(const std::string& path) {
@@ -130,68 +207,27 @@ Suite load_suite(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  r.keys(root, "", {"name", "model", "engines", "scenarios", "timeout", "jobs"});
+  r.keys(root, "", {"name", "model", "models", "engines", "scenarios", "timeout", "jobs"});
 
   Suite suite;
   suite.path = path;
   suite.fingerprint = sha1_hex(bytes.str());
   suite.name = root["name"] ? r.text(root["name"], "name") : fs::path(path).stem().string();
-  if (!root["model"]) r.fail(root, "model", "missing (path of a model file, relative to the suite)");
-  suite.model_path =
-      (fs::path(path).parent_path() / r.text(root["model"], "model")).lexically_normal().string();
-  suite.arm = load_arm_file(suite.model_path);
+  suite.models = read_models(r, root, path);
   if (root["timeout"]) suite.timeout = r.positive(root["timeout"], "timeout");
   if (root["jobs"]) suite.jobs = static_cast<int>(r.number(root["jobs"], "jobs"));
 
-  // engines: a list of ids, or of {id, options, label}
+  // engines: a list of ids, or of {id, options, label, optional}
   const YAML::Node engines = root["engines"];
   if (!engines || !engines.IsSequence() || engines.size() == 0)
     r.fail(engines ? engines : root, "engines", "must be a non-empty list of engine ids");
-  std::set<std::string> labels;
   for (std::size_t i = 0; i < engines.size(); ++i) {
-    const YAML::Node e = engines[i];
     const std::string where = "engines[" + std::to_string(i) + "]";
-    EngineSpec spec;
-    // (yaml-cpp nodes are references: assigning one would overwrite `e`.)
-    YAML::Node id_node;
-    id_node.reset(e);
-    if (e.IsMap()) {
-      r.keys(e, where, {"id", "options", "label", "optional"});
-      if (const YAML::Node o = e["optional"]) {
-        if (!o.IsScalar() || (o.Scalar() != "true" && o.Scalar() != "false"))
-          r.fail(o, where + ".optional", "must be true or false");
-        spec.optional = o.Scalar() == "true";
-      }
-      if (!e["id"]) r.fail(e, where + ".id", "missing");
-      id_node.reset(e["id"]);
-      if (e["options"] && !e["options"].IsMap())
-        r.fail(e["options"], where + ".options", "must map option names to values");
-    }
-    const std::string text = r.text(id_node, where);
-    EngineId id;
-    try {
-      id = EngineId::parse(text);
-    } catch (const InputError& ex) {
-      r.fail(id_node, where, ex.what());
-    }
-    if (Registry::instance().find(id.name)) {
-      try {
-        spec.id = Registry::instance().canonical(id);
-      } catch (const InputError& ex) {
-        r.fail(id_node, where, ex.what());
-      }
-    } else if (kProjectEngines.count(id.name) || spec.optional) {
-      spec.id = id.str();  // not in this crossdyn: the run reports it missing
-    } else {
-      r.fail(id_node, where, "unknown engine '" + id.name + "' (see `crossdyn engines`)");
-    }
-    if (e.IsMap() && e["options"])
-      for (const auto& kv : e["options"])
-        spec.options[kv.first.as<std::string>()] = kv.second.as<std::string>();
-    spec.label = spec.id;
-    for (const auto& [k, v] : spec.options) spec.label += " " + k + "=" + v;
-    if (e.IsMap() && e["label"]) spec.label = r.text(e["label"], where + ".label");
-    if (!labels.insert(spec.label).second) r.fail(id_node, where, "engine '" + spec.label + "' listed twice");
+    EngineSpec spec = read_engine(r, engines[i], where);
+    for (const EngineSpec& other : suite.engines)
+      if (other.label == spec.label)
+        r.fail(engines[i].IsMap() && engines[i]["id"] ? engines[i]["id"] : engines[i], where,
+               "engine '" + spec.label + "' listed twice");
     suite.engines.push_back(spec);
   }
 
@@ -199,104 +235,33 @@ Suite load_suite(const std::string& path) {
   if (!scenarios || !scenarios.IsSequence() || scenarios.size() == 0)
     r.fail(scenarios ? scenarios : root, "scenarios", "must be a non-empty list");
   std::set<std::string> names;
-  const int n = suite.arm.dof();
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const YAML::Node s = scenarios[i];
     const std::string where = "scenarios[" + std::to_string(i) + "]";
-    r.keys(s, where,
-           {"name", "type", "base", "q0", "qd0", "dt", "dts", "duration", "sample_interval",
-            "divergence_threshold", "torque_amplitude", "torque_frequency", "torque_phase", "states", "seed",
-            "engines", "thresholds"});
+    if (!s.IsMap()) r.fail(s, where, "must be a mapping");
     ScenarioSpec sc;
     if (!s["type"]) r.fail(s, where + ".type", "missing");
-    sc.type = parse_type(r, s["type"], where + ".type");
-    sc.name = s["name"] ? r.text(s["name"], where + ".name") : to_string(sc.type);
+    const std::string type = r.text(s["type"], where + ".type");
+    sc.type = find_scenario_type(type);
+    if (!sc.type)
+      r.fail(s["type"], where + ".type",
+             "unknown scenario type '" + type + "' (" + scenario_type_names() + ")");
+    sc.name = s["name"] ? r.text(s["name"], where + ".name") : sc.type->name;
     if (!names.insert(sc.name).second) r.fail(s, where + ".name", "scenario '" + sc.name + "' defined twice");
     const std::string at = "scenarios." + sc.name;
-    sc.base = sc.type;
-    if (s["base"]) sc.base = parse_type(r, s["base"], at + ".base");
-    if ((sc.type == ScenarioType::timestep_sweep || sc.type == ScenarioType::integrator_matched)) {
-      if (!s["base"]) sc.base = ScenarioType::free_swing;
-      if (!is_trajectory(sc.base))
-        r.fail(s["base"], at + ".base", "must be free_swing, driven or zero_gravity_spin");
-    }
-    auto vec = [&](const char* key, std::vector<double>& out, bool required) {
-      if (!s[key]) {
-        if (required) r.fail(s, at + "." + key, "missing");
-        return;
-      }
-      out = r.numbers(s[key], at + "." + key);
-      if (static_cast<int>(out.size()) != n)
-        r.fail(s[key], at + "." + key,
-               std::to_string(out.size()) + " values, the arm has " + std::to_string(n) + " joints");
-    };
-    const bool trajectory = sc.type != ScenarioType::inverse_dynamics;
-    vec("q0", sc.q0, trajectory);
-    vec("qd0", sc.qd0, false);
-    if (trajectory && sc.qd0.empty()) sc.qd0.assign(n, 0.0);
-    if (sc.base == ScenarioType::driven) {
-      vec("torque_amplitude", sc.torque_amplitude, true);
-      vec("torque_frequency", sc.torque_frequency, true);
-      vec("torque_phase", sc.torque_phase, false);
-      if (sc.torque_phase.empty()) sc.torque_phase.assign(n, 0.0);
-    }
-    if (s["dt"]) sc.dt = r.positive(s["dt"], at + ".dt");
-    if (s["dts"]) {
-      sc.dts = r.numbers(s["dts"], at + ".dts");
-      for (double d : sc.dts)
-        if (!(d > 0)) r.fail(s["dts"], at + ".dts", "every step must be > 0");
-    }
-    if (sc.type == ScenarioType::timestep_sweep && sc.dts.size() < 2)
-      r.fail(s, at + ".dts", "a sweep needs at least 2 time steps");
-    if (s["duration"]) sc.duration = r.positive(s["duration"], at + ".duration");
-    for (double step : sc.dts.empty() ? std::vector<double>{sc.dt} : sc.dts)
-      if (sc.duration / step > 1e9) r.fail(s, at + ".duration", "more than 1e9 steps of dt");
-    if (s["sample_interval"]) sc.sample_interval = r.positive(s["sample_interval"], at + ".sample_interval");
-    if (s["divergence_threshold"])
-      sc.divergence_threshold = r.positive(s["divergence_threshold"], at + ".divergence_threshold");
-    if (s["states"]) sc.states = static_cast<int>(r.positive(s["states"], at + ".states"));
-    if (s["seed"]) sc.seed = static_cast<std::uint64_t>(r.number(s["seed"], at + ".seed"));
-    if (const YAML::Node e = s["engines"]) {
-      if (!e.IsSequence()) r.fail(e, at + ".engines", "must be a list of engine labels");
-      for (std::size_t k = 0; k < e.size(); ++k) {
-        const std::string label = r.text(e[k], at + ".engines");
-        std::string resolved;
-        for (const EngineSpec& spec : suite.engines)
-          if (spec.label == label || spec.id == label ||
-              (label.find(':') == std::string::npos && spec.id.rfind(label + ":", 0) == 0 &&
-               spec.options.empty()))
-            resolved = spec.label;
-        if (resolved.empty())
-          r.fail(e[k], at + ".engines", "'" + label + "' is not one of the suite's engines");
-        sc.engines.push_back(resolved);
-      }
-    }
-    if (const YAML::Node t = s["thresholds"]) {
-      if (!t.IsMap()) r.fail(t, at + ".thresholds", "must map metric names to bounds");
-      for (const auto& kv : t) {
-        const std::string metric = kv.first.as<std::string>();
-        const std::string field = at + ".thresholds." + metric;
-        const auto& known = known_metrics(sc.type);
-        if (std::find(known.begin(), known.end(), metric) == known.end()) {
-          std::string list;
-          for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-          r.fail(kv.first, field, std::string("not a metric of ") + to_string(sc.type) + " (" + list + ")");
-        }
-        // A bound is a number, or `none`: measured and reported, not checked.
-        auto bound = [&](const YAML::Node& v, const std::string& f) {
-          if (v.IsScalar() && v.Scalar() == "none") return std::numeric_limits<double>::quiet_NaN();
-          return r.number(v, f);
-        };
-        if (kv.second.IsMap()) {
-          for (const auto& ev : kv.second)
-            sc.thresholds[metric][ev.first.as<std::string>()] =
-                bound(ev.second, field + "." + ev.first.as<std::string>());
-        } else {
-          sc.thresholds[metric]["default"] = bound(kv.second, field);
-        }
-      }
-    }
-    suite.scenarios.push_back(sc);
+    if (const YAML::Node e = s["engines"]) sc.engines = read_scenario_engines(r, e, at + ".engines", suite);
+    if (const YAML::Node m = s["models"]) sc.models = read_scenario_models(r, m, at + ".models", suite);
+    if (sc.models.empty())
+      for (const SuiteModel& m : suite.models) sc.models.push_back(m.name);
+    std::vector<const SuiteModel*> models;
+    for (const std::string& m : sc.models) models.push_back(&suite.model(m));
+
+    ScenarioInput input(r, s, where, at, models);
+    input.allow(kCommonScenarioKeys);
+    sc.scenario = sc.type->parse(input);
+    input.finish();
+    if (const YAML::Node t = s["thresholds"]) sc.thresholds = read_thresholds(r, t, at, *sc.type);
+    suite.scenarios.push_back(std::move(sc));
   }
   return suite;
 }

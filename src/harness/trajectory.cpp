@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analytic/lagrangian.hpp"
+#include "harness/kinematics.hpp"
 
 namespace crossdyn::harness {
 
@@ -16,32 +17,6 @@ Eigen::VectorXd TorqueProfile::at(double t, int n) const {
 
 long TrajectorySpec::steps() const { return std::lround(duration / dt); }
 long TrajectorySpec::stride() const { return std::max(1L, std::lround(sample_interval / dt)); }
-
-TrajectorySpec trajectory_spec(const Suite& suite, const ScenarioSpec& s, double dt) {
-  TrajectorySpec t;
-  t.arm = suite.arm;
-  if (s.base == ScenarioType::zero_gravity_spin) t.arm.gravity = {0.0, 0.0, 0.0};
-  t.q0 = Eigen::Map<const Eigen::VectorXd>(s.q0.data(), static_cast<Eigen::Index>(s.q0.size()));
-  t.qd0 = Eigen::Map<const Eigen::VectorXd>(s.qd0.data(), static_cast<Eigen::Index>(s.qd0.size()));
-  t.dt = dt;
-  t.duration = s.duration;
-  t.sample_interval = s.sample_interval;
-  if (s.base == ScenarioType::driven) t.torque = {s.torque_amplitude, s.torque_frequency, s.torque_phase};
-  return t;
-}
-
-double angular_momentum(const analytic::Lagrangian& model, const Eigen::VectorXd& q,
-                        const Eigen::VectorXd& qd) {
-  const Arm& arm = model.arm();
-  double h = 0.0, omega = 0.0;
-  for (int i = 0; i < arm.dof(); ++i) {
-    omega += qd[i];
-    const Eigen::Vector2d p = model.com_position(q, i);
-    const Eigen::Vector2d v = model.com_jacobian(q, i) * qd;
-    h += arm.links[i].mass * (p.x() * v.y() - p.y() * v.x()) + arm.links[i].izz() * omega;
-  }
-  return h;
-}
 
 Trajectory run_trajectory(Engine& engine, const TrajectorySpec& spec) {
   const int n = spec.arm.dof();

@@ -8,7 +8,6 @@
 
 #include "analytic/lagrangian.hpp"
 #include "crossdyn/engine.hpp"
-#include "harness/suite.hpp"
 
 namespace crossdyn::harness {
 
@@ -31,14 +30,12 @@ struct TrajectorySpec {
   long stride() const;  // steps between samples (>= 1)
 };
 
-TrajectorySpec trajectory_spec(const Suite& suite, const ScenarioSpec& s, double dt);
-
 struct Trajectory {
   std::vector<double> t;                   // sample times [s], t = k dt exactly
   std::vector<Eigen::VectorXd> q, qd;      // joint state at t
   std::vector<double> kinetic, potential;  // energy at t [J] (see energy_source)
   std::vector<double> work;                // ∫ qdᵀ tau dt from 0 to t [J] (exact for held torques)
-  std::vector<double> momentum;            // angular momentum about the base, from joint state [kg·m²/s]
+  std::vector<double> momentum;            // angular momentum about z_1, from the joint state [kg·m²/s]
   std::vector<double> separation;          // largest joint-anchor gap [m] (empty unless offered)
   std::string energy_source;               // "engine" or "analytic energy of the engine's joint state"
   double wall_seconds = 0.0;               // stepping only, no recording
@@ -47,10 +44,5 @@ struct Trajectory {
 
 // Runs `engine` (built with spec.dt) from spec.q0, spec.qd0.
 Trajectory run_trajectory(Engine& engine, const TrajectorySpec& spec);
-
-// Angular momentum of the arm about the base (world z) [kg·m²/s]:
-// Σ m_i (p_ci × v_ci)_z + Izz_i φ̇_i.
-double angular_momentum(const analytic::Lagrangian& model, const Eigen::VectorXd& q,
-                        const Eigen::VectorXd& qd);
 
 }  // namespace crossdyn::harness

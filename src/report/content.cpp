@@ -1,6 +1,7 @@
 #include "report/content.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -20,47 +21,31 @@ std::string str(const Json& j, const char* key, const std::string& fallback = ""
   return j[key].is_string() ? j[key].get<std::string>() : brief(j[key]);
 }
 
-// Units of metrics and scenario parameters (SI, docs/contract.md).
-std::string unit_of(const std::string& key) {
-  static const std::map<std::string, std::string> units = {{"trajectory_max_error", "rad"},
-                                                           {"trajectory_final_error", "rad"},
-                                                           {"time_to_divergence", "s"},
-                                                           {"energy_drift_max", "1"},
-                                                           {"energy_drift_rate", "1/s"},
-                                                           {"reference_error", "rad"},
-                                                           {"work_energy_residual_max", "1"},
-                                                           {"momentum_drift_max", "1"},
-                                                           {"joint_separation_max", "m"},
-                                                           {"steps_per_second", "1/s"},
-                                                           {"real_time_factor", "1"},
-                                                           {"expected_order", "1"},
-                                                           {"convergence_order", "1"},
-                                                           {"convergence_order_error", "1"},
-                                                           {"points_fitted", "count"},
-                                                           {"finest_error", "rad"},
-                                                           {"matched_trajectory_max_error", "rad"},
-                                                           {"matched_energy_max", "1"},
-                                                           {"q0", "rad"},
-                                                           {"qd0", "rad/s"},
-                                                           {"dt", "s"},
-                                                           {"dts", "s"},
-                                                           {"duration", "s"},
-                                                           {"sample_interval", "s"},
-                                                           {"divergence_threshold", "rad"},
-                                                           {"torque_amplitude", "N·m"},
-                                                           {"torque_frequency", "Hz"},
-                                                           {"torque_phase", "rad"}};
-  if (const auto it = units.find(key); it != units.end()) return it->second;
-  if (key.ends_with("_rel")) return "1";
-  if (key.starts_with("mass_matrix")) return "kg·m²";
-  for (const char* t : {"torque", "bias", "gravity", "coriolis"})
-    if (key.starts_with(t)) return "N·m";
-  return "";
+double number_of(const Json& v) { return v.is_number() ? v.get<double>() : NAN; }
+
+// The unit a scenario entry declares for one of its metrics or parameters.
+std::string unit_in(const Json& sc, const std::string& key) {
+  for (const Json& m : sc.value("metric_info", Json::array()))
+    if (str(m, "name") == key) return str(m, "unit");
+  const Json units = sc.value("param_units", Json::object());
+  return units.contains(key) && units[key].is_string() ? units[key].get<std::string>() : "";
 }
 
-std::string with_unit(const std::string& key) {
-  const std::string u = unit_of(key);
-  return u.empty() ? key : key + " (" + u + ")";
+std::string with_unit(const std::string& key, const std::string& unit) {
+  return unit.empty() ? key : key + " (" + unit + ")";
+}
+
+// The scenario entry `name` of `model` ("" matches any), or an empty object.
+Json entry_of(const Json& r, const std::string& name, const std::string& model) {
+  for (const Json& sc : r["scenarios"])
+    if (str(sc, "name") == name && (model.empty() || str(sc, "model") == model)) return sc;
+  return Json::object();
+}
+
+std::vector<std::string> model_names(const Json& r) {
+  std::vector<std::string> out;
+  for (const Json& m : r["models"]) out.push_back(str(m, "name"));
+  return out;
 }
 
 Mark mark_of(const std::string& status) {
@@ -73,13 +58,47 @@ Mark mark_of(const std::string& status) {
 
 // ---- summary ----------------------------------------------------------------
 
+std::string check_line(const Json& c, bool several) {
+  std::string line = str(c, "status") + ": " + str(c, "engine") + " · " +
+                     (several ? str(c, "model") + " · " : std::string()) + str(c, "scenario") + " · " +
+                     str(c, "metric");
+  if (!c.value("threshold", Json()).is_null())
+    line += " = " + short_number(c.value("measured", Json())) + " (threshold " +
+            short_number(c["threshold"]) + ")";
+  if (!str(c, "reason").empty()) line += " — " + str(c, "reason");
+  return line;
+}
+
 void summary(Document& doc, const Json& r) {
   doc.heading(2, "Summary");
-  const Json& checks = r["checks"];
+  const Json& s = r["summary"];
+  const bool several = several_models(r);
+  doc.paragraph("Checks: " + str(s, "pass", "0") + " pass, " + str(s, "fail", "0") + " fail, " +
+                str(s, "unresolved", "0") + " unresolved, " + str(s, "skip", "0") + " skip" +
+                (str(s, "missing", "0") != "0" ? ", " + str(s, "missing") + " missing (allowed)" : "") +
+                ", over " + std::to_string(r["models"].size()) + (several ? " models" : " model") +
+                (several ? " (each has its own section below)." : "."));
+  std::vector<std::string> bad;
+  for (const Json& c : r["checks"]) {
+    const std::string status = str(c, "status");
+    if (status == "fail" || status == "unresolved") bad.push_back(check_line(c, several));
+  }
+  if (!bad.empty()) {
+    doc.heading(3, "Failed and unresolved checks");
+    doc.list(bad);
+  }
+}
+
+// Engine x (scenario, metric) checks of one model.
+void model_checks(Document& doc, const Json& r, const std::string& model, bool several) {
+  doc.heading(3, several ? "Checks on " + model : "Checks");
   std::vector<std::string> engines;
   for (const Json& e : r["engines"]) engines.push_back(str(e, "label"));
   std::vector<std::pair<std::string, std::string>> columns;  // (scenario, metric)
-  for (const Json& c : checks) {
+  std::vector<const Json*> checks;
+  for (const Json& c : r["checks"]) {
+    if (c.contains("model") && str(c, "model") != model) continue;
+    checks.push_back(&c);
     const std::string engine = str(c, "engine");
     if (std::find(engines.begin(), engines.end(), engine) == engines.end()) engines.push_back(engine);
     if (str(c, "metric") == "completed") continue;
@@ -88,87 +107,50 @@ void summary(Document& doc, const Json& r) {
   }
   Table t;
   t.header = {"engine", "runs completed"};
-  for (const auto& [s, m] : columns) t.header.push_back(s + ": " + with_unit(m));
+  for (const auto& [sc, m] : columns)
+    t.header.push_back(sc + ": " + with_unit(m, unit_in(entry_of(r, sc, model), m)));
   for (const std::string& e : engines) {
     std::vector<Cell> row{{e}};
     int runs = 0, done = 0, failed = 0;
     std::string why;
     std::vector<Cell> cells(columns.size(), Cell{""});
-    for (const Json& c : checks) {
-      if (str(c, "engine") != e) continue;
-      const std::string status = str(c, "status");
-      if (str(c, "metric") == "completed") {
+    for (const Json* c : checks) {
+      if (str(*c, "engine") != e) continue;
+      const std::string status = str(*c, "status");
+      if (str(*c, "metric") == "completed") {
         ++runs;
         done += status == "pass";
         if (status == "fail")
-          ++failed, why += (why.empty() ? "" : "; ") + str(c, "scenario") + ": " + str(c, "reason");
+          ++failed, why += (why.empty() ? "" : "; ") + str(*c, "scenario") + ": " + str(*c, "reason");
         continue;
       }
       const auto it =
-          std::find(columns.begin(), columns.end(), std::pair{str(c, "scenario"), str(c, "metric")});
-      std::string text = short_number(c.value("measured", Json())) + " / ≤ " +
-                         short_number(c.value("threshold", Json())) + " " + status;
-      cells[static_cast<std::size_t>(it - columns.begin())] = {text, mark_of(status), str(c, "reason")};
+          std::find(columns.begin(), columns.end(), std::pair{str(*c, "scenario"), str(*c, "metric")});
+      const std::string text = short_number(c->value("measured", Json())) + " / ≤ " +
+                               short_number(c->value("threshold", Json())) + " " + status;
+      cells[static_cast<std::size_t>(it - columns.begin())] = {text, mark_of(status), str(*c, "reason")};
     }
+    if (runs == 0) continue;
     row.push_back({std::to_string(done) + "/" + std::to_string(runs),
                    failed ? Mark::fail : (done == runs ? Mark::pass : Mark::skip), why});
     row.insert(row.end(), cells.begin(), cells.end());
     t.rows.push_back(row);
   }
-  const Json& s = r["summary"];
-  doc.paragraph("Checks: " + str(s, "pass", "0") + " pass, " + str(s, "fail", "0") + " fail, " +
-                str(s, "unresolved", "0") + " unresolved, " + str(s, "skip", "0") + " skip" +
-                (str(s, "missing", "0") != "0" ? ", " + str(s, "missing") + " missing (allowed)" : "") +
-                ". Each cell is measured / threshold and the verdict; \"unresolved\" means the engine's "
-                "error is within 3× the reference's own error, so the reference cannot tell it from zero.");
+  doc.paragraph(
+      "Each cell is measured / threshold and the verdict; \"unresolved\" means the engine's error is within "
+      "3× "
+      "the reference's own error, so the reference cannot tell it from zero.");
   if (columns.empty())
     doc.paragraph(
-        "This suite sets no thresholds, so the only checks are that every run completed; the tables and "
-        "plots "
+        "No thresholds are set here, so the only checks are that every run completed; the tables and plots "
         "below give the numbers.");
   doc.table(t);
-  std::vector<std::string> bad;
-  for (const Json& c : checks) {
-    const std::string status = str(c, "status");
-    if (status != "fail" && status != "unresolved") continue;
-    std::string line =
-        status + ": " + str(c, "engine") + " · " + str(c, "scenario") + " · " + str(c, "metric");
-    if (!c.value("threshold", Json()).is_null())
-      line += " = " + short_number(c.value("measured", Json())) + " (threshold " +
-              short_number(c["threshold"]) + ")";
-    if (!str(c, "reason").empty()) line += " — " + str(c, "reason");
-    bad.push_back(line);
-  }
-  if (!bad.empty()) {
-    doc.heading(3, "Failed and unresolved checks");
-    doc.list(bad);
-  }
 }
 
 // ---- setup ------------------------------------------------------------------
 
 void setup(Document& doc, const Json& r) {
   doc.heading(2, "Setup");
-  const Json& m = r["model"];
-  doc.heading(3, "Model");
-  doc.paragraph("Arm " + str(m, "name") + " (" + str(m, "file") + "): " + std::to_string(m["links"].size()) +
-                " links, revolute joints about +z, moving in the x-y plane. Gravity " + str(m, "gravity") +
-                " m/s². Energy scale " + short_number(m.value("energy_scale", Json())) +
-                " J (potential energy of the arm pointing straight up; drifts are relative to it).");
-  Table links;
-  links.header = {"link",        "length a (m)",        "width w (m)",          "height h (m)",
-                  "mass m (kg)", "damping (N·m·s/rad)", "Izz about COM (kg·m²)"};
-  int i = 1;
-  for (const Json& l : m["links"])
-    links.rows.push_back({{std::to_string(i++)},
-                          {brief(l.value("length", Json()))},
-                          {brief(l.value("width", Json()))},
-                          {brief(l.value("height", Json()))},
-                          {brief(l.value("mass", Json()))},
-                          {brief(l.value("damping", Json()))},
-                          {brief(l.value("izz", Json()))}});
-  doc.table(links);
-
   doc.heading(3, "Engines");
   Table engines;
   engines.header = {"engine",      "library",    "version", "precision",
@@ -245,64 +227,184 @@ void setup(Document& doc, const Json& r) {
   }
 }
 
+// ---- models -----------------------------------------------------------------
+
+// "z", "x", "y", or "[kx, ky, kz]".
+std::string axis_text(const Json& axis) {
+  if (!axis.is_array() || axis.size() != 3) return "z";
+  const char* names[] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    bool unit = true;
+    for (int j = 0; j < 3; ++j) unit &= number_of(axis[j]) == (j == k ? 1.0 : 0.0);
+    if (unit) return names[k];
+  }
+  return brief(axis);
+}
+
+void model_table(Document& doc, const Json& m) {
+  const Json links = m.value("links", Json::array());
+  std::string axes;
+  for (const Json& l : links) axes += (axes.empty() ? "" : ", ") + axis_text(l.value("axis", Json()));
+  const bool planar = m.value("planar", true);
+  doc.paragraph(
+      "Arm " + str(m, "name") + " (" + str(m, "file") + "): " + std::to_string(links.size()) + " links, " +
+      (planar ? "revolute joints about +z, moving in the x-y plane."
+              : "spatial: joint axes " + axes + " (each in its link's frame).") +
+      " Gravity " + str(m, "gravity") + " m/s². Energy scale " +
+      short_number(m.value("energy_scale", Json())) +
+      " J (potential energy of the arm pointing straight up; drifts are relative to it unless a figure "
+      "says otherwise).");
+  Table t;
+  t.header = {"link",
+              "length a (m)",
+              "width w (m)",
+              "height h (m)",
+              "mass m (kg)",
+              "damping (N·m·s/rad)",
+              "joint axis k",
+              "Ixx about COM (kg·m²)",
+              "Iyy about COM (kg·m²)",
+              "Izz about COM (kg·m²)"};
+  int i = 1;
+  for (const Json& l : links)
+    t.rows.push_back({{std::to_string(i++)},
+                      {brief(l.value("length", Json()))},
+                      {brief(l.value("width", Json()))},
+                      {brief(l.value("height", Json()))},
+                      {brief(l.value("mass", Json()))},
+                      {brief(l.value("damping", Json()))},
+                      {axis_text(l.value("axis", Json()))},
+                      {brief(l.value("ixx", Json()))},
+                      {brief(l.value("iyy", Json()))},
+                      {brief(l.value("izz", Json()))}});
+  doc.table(t);
+}
+
+// Engines that did not start on this model (when they did on another).
+void model_starts(Document& doc, const Json& r, const std::string& model) {
+  std::vector<std::string> lines;
+  for (const Json& e : r["engines"])
+    for (const Json& b : e.value("by_model", Json::array()))
+      if (str(b, "model") == model && str(b, "status") != "ok" && e.value("available", false))
+        lines.push_back(str(e, "label") + ": " + str(b, "status") + " — " + str(b, "reason"));
+  if (lines.empty()) return;
+  doc.paragraph("Engines that did not start on " + model + ":");
+  doc.list(lines);
+}
+
+// Engine x scenario, the headline metric of each scenario.
+void at_a_glance(Document& doc, const Json& r, const std::string& model) {
+  std::vector<const Json*> entries;
+  for (const Json& sc : r["scenarios"])
+    if (str(sc, "model", model) == model && !str(sc, "headline").empty()) entries.push_back(&sc);
+  if (entries.empty()) return;
+  doc.heading(3, "At a glance");
+  doc.paragraph(
+      "The headline figure of each scenario (its metric and unit in the column header); the sections "
+      "below give every metric.");
+  Table t;
+  t.header = {"engine"};
+  for (const Json* sc : entries) {
+    const std::string h = str(*sc, "headline");
+    t.header.push_back(str(*sc, "name") + ": " + with_unit(h, unit_in(*sc, h)));
+  }
+  for (const Json& e : r["engines"]) {
+    const std::string label = str(e, "label");
+    std::vector<Cell> row{{label}};
+    bool any = false;
+    for (const Json* sc : entries) {
+      const std::string h = str(*sc, "headline");
+      Cell cell{"—"};
+      for (const Json& run : (*sc)["runs"]) {
+        if (str(run, "engine") != label) continue;
+        any = true;
+        const Json metrics = run.value("metrics", Json::object()),
+                   unsupported = run.value("unsupported", Json::object());
+        if (str(run, "status") != "ok")
+          cell = {str(run, "status"),
+                  str(run, "status") == "unsupported" || str(run, "status") == "missing" ? Mark::skip
+                                                                                         : Mark::fail,
+                  str(run, "reason")};
+        else if (unsupported.contains(h))
+          cell = {"n/a", Mark::na, str(unsupported, h.c_str())};
+        else if (metrics.contains(h))
+          cell = {short_number(metrics[h])};
+      }
+      row.push_back(cell);
+    }
+    if (any) t.rows.push_back(row);
+  }
+  doc.table(t);
+}
+
 // ---- scenarios --------------------------------------------------------------
 
-std::string params_text(const Json& p) {
+std::string params_text(const Json& sc) {
+  const Json p = sc.value("params", Json::object());
   std::string s;
   for (auto it = p.begin(); it != p.end(); ++it) {
-    const std::string u = unit_of(it.key());
-    s += (s.empty() ? "" : "; ") + it.key() + " = " + brief(*it) + (u.empty() || u == "1" ? "" : " " + u);
+    const std::string u = unit_in(sc, it.key());
+    s += (s.empty() ? "" : "; ") + it.key() + " = " + brief(*it) +
+         (u.empty() || u == "1" || u == "count" ? "" : " " + u);
   }
   return s;
 }
 
-const std::pair<const char*, const char*> kInverseTerms[] = {{"torque", "tau (N·m)"},
-                                                             {"mass_matrix", "M (kg·m²)"},
-                                                             {"bias", "bias (N·m)"},
-                                                             {"gravity", "G (N·m)"},
-                                                             {"coriolis", "Coriolis (N·m)"}};
+Cell status_cell(const Json& run) {
+  const std::string status = str(run, "status");
+  return {status,
+          status == "ok" ? Mark::none
+                         : (status == "unsupported" || status == "missing" ? Mark::skip : Mark::fail),
+          str(run, "reason")};
+}
 
-Table inverse_table(const Json& sc) {
+// Columns from the entry's "table" spec: "m" or "m (m2)" per cell.
+Table spec_table(const Json& sc) {
   Table t;
   t.header = {"engine", "status"};
-  for (const auto& [m, label] : kInverseTerms) t.header.push_back(std::string(label) + ": max abs (max rel)");
+  const Json spec = sc["table"];
+  for (const Json& col : spec) t.header.push_back(str(col, "title"));
   for (const Json& run : sc["runs"]) {
-    const std::string status = str(run, "status");
-    std::vector<Cell> row{{str(run, "engine")},
-                          {status, status == "ok" ? Mark::none : Mark::fail, str(run, "reason")}};
+    std::vector<Cell> row{{str(run, "engine")}, status_cell(run)};
     const Json metrics = run.value("metrics", Json::object()),
                unsupported = run.value("unsupported", Json::object());
-    for (const auto& [m, label] : kInverseTerms) {
-      const std::string abs = std::string(m) + "_max_abs", rel = std::string(m) + "_max_rel";
-      if (unsupported.contains(abs))
-        row.push_back({"n/a", Mark::na, str(unsupported, abs.c_str())});
-      else if (metrics.contains(abs))
-        row.push_back({short_number(metrics[abs]) + " (" + short_number(metrics.value(rel, Json())) + ")"});
-      else
+    for (const Json& col : spec) {
+      const Json ms = col.value("metrics", Json::array());
+      const std::string first = ms.empty() ? "" : ms[0].get<std::string>();
+      if (unsupported.contains(first))
+        row.push_back({"n/a", Mark::na, str(unsupported, first.c_str())});
+      else if (metrics.contains(first)) {
+        std::string text = short_number(metrics[first]);
+        for (std::size_t k = 1; k < ms.size(); ++k)
+          text += " (" + short_number(metrics.value(ms[k].get<std::string>(), Json())) + ")";
+        row.push_back({text});
+      } else {
         row.push_back({"—"});
+      }
     }
     t.rows.push_back(row);
   }
   return t;
 }
 
+// One column per metric measured (or declared unsupported) by some run, in
+// the order of the entry's metric_info.
 Table metrics_table(const Json& sc) {
-  std::vector<std::string> keys;
+  std::vector<std::string> seen;
   for (const Json& run : sc["runs"])
     for (const char* part : {"metrics", "unsupported"})
       for (const auto& [key, value] : object_items(run, part))
-        if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+        if (std::find(seen.begin(), seen.end(), key) == seen.end()) seen.push_back(key);
+  std::vector<std::string> keys;
+  for (const Json& m : sc.value("metric_info", Json::array()))
+    if (std::find(seen.begin(), seen.end(), str(m, "name")) != seen.end()) keys.push_back(str(m, "name"));
+  for (const std::string& k : seen)
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
   Table t;
   t.header = {"engine", "status"};
-  for (const std::string& k : keys) t.header.push_back(with_unit(k));
+  for (const std::string& k : keys) t.header.push_back(with_unit(k, unit_in(sc, k)));
   for (const Json& run : sc["runs"]) {
-    const std::string status = str(run, "status");
-    std::vector<Cell> row{
-        {str(run, "engine")},
-        {status,
-         status == "ok" ? Mark::none
-                        : (status == "unsupported" || status == "missing" ? Mark::skip : Mark::fail),
-         str(run, "reason")}};
+    std::vector<Cell> row{{str(run, "engine")}, status_cell(run)};
     const Json metrics = run.value("metrics", Json::object()),
                unsupported = run.value("unsupported", Json::object());
     for (const std::string& k : keys) {
@@ -334,40 +436,53 @@ std::vector<std::string> notes(const Json& sc) {
       out.push_back(e + ": n/a " + list + " — " + reason);
     }
     for (const Json& n : run.value("notes", Json::array())) out.push_back(e + ": " + brief(n));
-    if (run.contains("twin")) out.push_back(e + ": matched against " + str(run, "twin"));
   }
   return out;
 }
 
-void scenarios(Document& doc, const Json& r, const std::vector<ScenarioFigures>& figures) {
-  doc.heading(2, "Scenarios");
+void scenario_section(Document& doc, const Json& r, const Json& sc, const ScenarioFigures* figures) {
+  const Json params = sc.value("params", Json::object());
+  doc.heading(3, scenario_label(r, sc) + " (" + str(params, "type") + ")");
+  doc.paragraph("Parameters: " + params_text(sc) + ".");
+  std::string th;
+  for (const auto& [key, value] : object_items(sc, "thresholds"))
+    th += (th.empty() ? "" : "; ") + key + " ≤ " + brief(value);
+  if (!th.empty()) doc.paragraph("Thresholds (by engine key): " + th + ".");
+  if (sc.contains("references") && !sc["references"].empty()) {
+    std::string refs;
+    for (const Json& ref : sc["references"]) {
+      refs += (refs.empty() ? "" : "; ") + std::string("dt ") + brief(ref.value("dt", Json())) +
+              " s: own error " + short_number(ref.value("self_error", Json())) + " rad";
+      if (ref.contains("self_tip_error"))
+        refs += ", " + short_number(ref["self_tip_error"]) + " m at the tip";
+      refs += " (tolerance " + short_number(ref.value("tolerance", Json())) + ")";
+    }
+    doc.paragraph("Reference (" + str(sc["references"][0], "engine", "analytic") + "): " + refs + ".");
+  }
+  doc.table(sc.contains("table") && sc["table"].is_array() ? spec_table(sc) : metrics_table(sc));
+  if (const auto n = notes(sc); !n.empty()) doc.list(n);
+  if (figures)
+    for (const Plot& p : figures->plots) {
+      Figure f{p.title, p.caption, image_path(p), {}, script_path(p)};
+      for (const Curve& c : p.curves)
+        if (std::find(f.data.begin(), f.data.end(), c.data) == f.data.end()) f.data.push_back(c.data);
+      if (!p.bars.data.empty()) f.data.push_back(p.bars.data);
+      doc.figure(f);
+    }
+}
+
+void model_section(Document& doc, const Json& r, const Json& m, const std::vector<ScenarioFigures>& figures) {
+  const std::string model = str(m, "name");
+  const bool several = several_models(r);
+  doc.heading(2, "Model " + model);
+  model_table(doc, m);
+  if (several) model_starts(doc, r, model);
+  at_a_glance(doc, r, model);
+  model_checks(doc, r, model, several);
   for (std::size_t i = 0; i < r["scenarios"].size(); ++i) {
     const Json& sc = r["scenarios"][i];
-    const Json params = sc.value("params", Json::object());
-    doc.heading(3, str(sc, "name") + " (" + str(params, "type") + ")");
-    doc.paragraph("Parameters: " + params_text(params) + ".");
-    std::string th;
-    for (const auto& [key, value] : object_items(sc, "thresholds"))
-      th += (th.empty() ? "" : "; ") + key + " ≤ " + brief(value);
-    if (!th.empty()) doc.paragraph("Thresholds (by engine key): " + th + ".");
-    if (sc.contains("references") && !sc["references"].empty()) {
-      std::string refs;
-      for (const Json& ref : sc["references"])
-        refs += (refs.empty() ? "" : "; ") + std::string("dt ") + brief(ref.value("dt", Json())) +
-                " s: own error " + short_number(ref.value("self_error", Json())) + " rad (tolerance " +
-                short_number(ref.value("tolerance", Json())) + ")";
-      doc.paragraph("Reference (" + str(sc["references"][0], "engine", "analytic") + "): " + refs + ".");
-    }
-    doc.table(str(params, "type") == "inverse_dynamics" ? inverse_table(sc) : metrics_table(sc));
-    if (const auto n = notes(sc); !n.empty()) doc.list(n);
-    if (i < figures.size())
-      for (const Plot& p : figures[i].plots) {
-        Figure f{p.title, p.caption, image_path(p), {}, script_path(p)};
-        for (const Curve& c : p.curves)
-          if (std::find(f.data.begin(), f.data.end(), c.data) == f.data.end()) f.data.push_back(c.data);
-        if (!p.bars.data.empty()) f.data.push_back(p.bars.data);
-        doc.figure(f);
-      }
+    if (str(sc, "model", model) != model) continue;
+    scenario_section(doc, r, sc, i < figures.size() ? &figures[i] : nullptr);
   }
 }
 
@@ -403,7 +518,9 @@ void reproducibility(Document& doc, const Json& r, const RenderInfo& info) {
   add("engine libraries", v);
   add("suite file", str(p, "suite_file"));
   add("suite SHA-1", str(p, "suite_sha1"));
-  add("model file", str(r["model"], "file"));
+  std::string files;
+  for (const Json& m : r["models"]) files += (files.empty() ? "" : ", ") + str(m, "file");
+  add(several_models(r) ? "model files" : "model file", files);
   add("seeds", sd.empty() ? "none" : sd);
   add("machine", str(p, "machine") + ", host " + str(p, "host") + ", " + str(p, "cores") + " cores, " +
                      str(p, "parallel_jobs") + " parallel jobs");
@@ -423,19 +540,30 @@ void reproducibility(Document& doc, const Json& r, const RenderInfo& info) {
 
 }  // namespace
 
+bool several_models(const Json& results) {
+  return results.contains("models") && results["models"].is_array() && results["models"].size() > 1;
+}
+
+std::string scenario_label(const Json& results, const Json& scenario) {
+  const std::string name = str(scenario, "name", "scenario");
+  return several_models(results) ? name + " on " + str(scenario, "model") : name;
+}
+
 Document build_document(const Json& results, const std::vector<ScenarioFigures>& figures,
                         const RenderInfo& info) {
   Document doc;
   doc.title = "crossdyn report: suite " + str(results["suite"], "name");
   doc.heading(1, doc.title);
   const Json& p = results["provenance"];
-  doc.paragraph("Engines cross-validated against the analytic model of the arm " +
-                str(results["model"], "name") + ". Suite " + str(p, "suite_file") + " (SHA-1 " +
-                str(p, "suite_sha1") + "), crossdyn " + str(p, "crossdyn_version") + ", run " +
+  std::string arms;
+  for (const std::string& m : model_names(results)) arms += (arms.empty() ? "" : ", ") + m;
+  doc.paragraph("Engines cross-validated against the analytic model of the arm" +
+                std::string(several_models(results) ? "s " : " ") + arms + ". Suite " + str(p, "suite_file") +
+                " (SHA-1 " + str(p, "suite_sha1") + "), crossdyn " + str(p, "crossdyn_version") + ", run " +
                 str(p, "date") + ".");
   setup(doc, results);
   summary(doc, results);
-  scenarios(doc, results, figures);
+  for (const Json& m : results["models"]) model_section(doc, results, m, figures);
   reproducibility(doc, results, info);
   return doc;
 }

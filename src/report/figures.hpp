@@ -1,4 +1,7 @@
-// From one scenario of the results to its plots and the CSVs they draw.
+// From one scenario entry of the results to its plots and the CSVs they
+// draw. The entry says which figures it offers ("figures": plot specs,
+// docs/results-format.md); this draws any of them without knowing which
+// scenario type wrote it.
 #pragma once
 
 #include <set>
@@ -29,10 +32,11 @@ class Names {
   std::set<std::string> used_;
 };
 
-// `model` is the results' model block (for the energy scale in captions);
-// `engines` the labels of the results' engines, whose order gives each engine
-// its colour in every plot.
-ScenarioFigures scenario_figures(const Json& scenario, const Json& model,
+// `label` heads each plot title ("free_swing", or "free_swing on arm2");
+// `stem` prefixes its files; `engines` are the labels of the results'
+// engines, whose order gives each engine its colour in every plot. Every
+// ok run's series are written as one CSV (data/STEM__ENGINE.csv).
+ScenarioFigures scenario_figures(const Json& scenario, const std::string& label, const std::string& stem,
                                  const std::vector<std::string>& engines, Names& names);
 
 }  // namespace crossdyn::report

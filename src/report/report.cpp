@@ -7,6 +7,7 @@
 #include "crossdyn/engine.hpp"
 #include "io/files.hpp"
 #include "report/gnuplot.hpp"
+#include "results/document.hpp"
 
 namespace crossdyn::report {
 namespace {
@@ -50,21 +51,30 @@ void check_results(const Json& r, const std::string& source) {
   require(r.is_object(), source, "the top level is not an object");
   require(r.contains("format") && r["format"].is_string(), source, "no \"format\" field");
   const std::string format = r["format"];
-  require(format == "crossdyn-results/1", source,
-          "format \"" + format + "\" is not crossdyn-results/1 (written by a different crossdyn?)");
-  for (const char* key : {"suite", "provenance", "model", "summary"})
+  require(
+      format == results::kResultsFormat, source,
+      "format \"" + format + "\" is not " + results::kResultsFormat +
+          (format == "crossdyn-results/1" ? " (an older crossdyn wrote it: run the suite again with this one)"
+                                          : " (written by a different crossdyn?)"));
+  for (const char* key : {"suite", "provenance", "summary"})
     require(r.contains(key) && r[key].is_object(), source,
             std::string("field \"") + key + "\" missing or not an object");
-  for (const char* key : {"engines", "scenarios", "checks"})
+  for (const char* key : {"models", "engines", "scenarios", "checks"})
     require(r.contains(key) && r[key].is_array(), source,
             std::string("field \"") + key + "\" missing or not an array");
-  require(r["model"].contains("links") && r["model"]["links"].is_array(), source, "model.links missing");
+  require(!r["models"].empty(), source, "no models");
+  for (const Json& m : r["models"])
+    require(m.is_object() && m.contains("name") && m["name"].is_string() && m.contains("links") &&
+                m["links"].is_array(),
+            source, "a model without name or links");
   for (std::size_t i = 0; i < r["scenarios"].size(); ++i) {
     const Json& sc = r["scenarios"][i];
     const std::string where = "scenarios[" + std::to_string(i) + "]";
     require(sc.is_object() && sc.contains("name") && sc["name"].is_string(), source, where + ".name missing");
     require(sc.contains("params") && sc["params"].is_object(), source, where + ".params missing");
     require(sc.contains("runs") && sc["runs"].is_array(), source, where + ".runs missing");
+    require(sc.contains("model") && sc["model"].is_string(), source, where + ".model missing");
+    require(!sc.contains("figures") || sc["figures"].is_array(), source, where + ".figures is not a list");
     for (const Json& run : sc["runs"])
       require(run.is_object() && run.contains("engine"), source, where + ": a run without engine");
   }
@@ -84,8 +94,10 @@ void write_report(const Json& results, const std::string& dir, const RenderInfo&
     Names names;
     std::vector<std::string> engines;
     for (const Json& e : results["engines"]) engines.push_back(e["label"].get<std::string>());
-    for (const Json& sc : results["scenarios"])
-      figures.push_back(scenario_figures(sc, results["model"], engines, names));
+    for (const Json& sc : results["scenarios"]) {
+      const std::string label = scenario_label(results, sc);
+      figures.push_back(scenario_figures(sc, label, file_stem(label), engines, names));
+    }
     fs::create_directories(fs::path(dir));
     remove_old_outputs(dir);
     for (const ScenarioFigures& f : figures) {

@@ -1,5 +1,5 @@
 // crossdyn report: HTML and Markdown with plots from a results document
-// (format crossdyn-results/1). Reads results only: never runs an engine.
+// (format crossdyn-results/2, results/document.hpp). Reads results only: never runs an engine.
 #pragma once
 
 #include <string>

@@ -1,5 +1,6 @@
 #include "results/junit.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -11,6 +12,11 @@ std::string full_number(const Json& v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
   return buf;
+}
+
+// More than one model: testcases and table rows name theirs.
+bool several_models(const Json& results) {
+  return results.contains("models") && results["models"].is_array() && results["models"].size() > 1;
 }
 
 }  // namespace
@@ -42,7 +48,9 @@ std::string short_number(const Json& v) {
 }
 
 void write_junit(const Json& results, std::ostream& out) {
-  // One <testsuite> per engine, one <testcase> per scenario x check.
+  // One <testsuite> per engine, one <testcase> per scenario x check
+  // ("model/scenario.metric" when the suite has several models).
+  const bool several = several_models(results);
   std::map<std::string, std::vector<const Json*>> by_engine;
   for (const auto& c : results["checks"]) by_engine[c["engine"]].push_back(&c);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -58,7 +66,8 @@ void write_junit(const Json& results, std::ostream& out) {
     out << "  <testsuite name=\"" << xml_escape(engine) << "\" tests=\"" << checks.size() << "\" failures=\""
         << failures << "\" skipped=\"" << skipped << "\">\n";
     for (const Json* c : checks) {
-      const std::string name = (*c)["scenario"].get<std::string>() + "." + (*c)["metric"].get<std::string>();
+      const std::string name = (several ? (*c).value("model", "?") + "/" : std::string()) +
+                               (*c)["scenario"].get<std::string>() + "." + (*c)["metric"].get<std::string>();
       const std::string detail =
           "measured " + full_number((*c)["measured"]) + ", threshold " + full_number((*c)["threshold"]) +
           ((*c)["reason"].get<std::string>().empty() ? "" : ": " + (*c)["reason"].get<std::string>());
@@ -82,19 +91,26 @@ void write_junit(const Json& results, std::ostream& out) {
 }
 
 void write_table(const Json& results, std::ostream& out) {
-  char line[512];
-  std::snprintf(line, sizeof line, "%-32s %-20s %-30s %-11s %-11s %s\n", "engine", "scenario", "check",
-                "measured", "threshold", "status");
+  const bool several = several_models(results);
+  std::size_t model_width = 5;
+  if (several)
+    for (const auto& m : results["models"]) model_width = std::max(model_width, m.value("name", "").size());
+  char line[640];
+  auto model_cell = [&](const std::string& m) {
+    return several ? m + std::string(model_width + 1 - std::min(model_width, m.size()), ' ') : std::string();
+  };
+  std::snprintf(line, sizeof line, "%-32s %s%-20s %-30s %-11s %-11s %s\n", "engine",
+                model_cell("model").c_str(), "scenario", "check", "measured", "threshold", "status");
   out << line;
   for (const auto& c : results["checks"]) {
     if (c["metric"] == "completed" && c["status"] == "pass") continue;  // implied by the rows below
     std::string status = c["status"];
     if (status == "fail") status = "FAIL";
     const std::string reason = c["reason"];
-    std::snprintf(line, sizeof line, "%-32s %-20s %-30s %-11s %-11s %s%s\n",
-                  c["engine"].get<std::string>().c_str(), c["scenario"].get<std::string>().c_str(),
-                  c["metric"].get<std::string>().c_str(), short_number(c["measured"]).c_str(),
-                  short_number(c["threshold"]).c_str(), status.c_str(),
+    std::snprintf(line, sizeof line, "%-32s %s%-20s %-30s %-11s %-11s %s%s\n",
+                  c["engine"].get<std::string>().c_str(), model_cell(c.value("model", "")).c_str(),
+                  c["scenario"].get<std::string>().c_str(), c["metric"].get<std::string>().c_str(),
+                  short_number(c["measured"]).c_str(), short_number(c["threshold"]).c_str(), status.c_str(),
                   reason.empty() ? "" : ("  (" + reason.substr(0, 120) + ")").c_str());
     out << line;
   }
