@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(crossdyn VERSION 0.1.0 LANGUAGES C CXX)
+project(crossdyn VERSION 0.2.0 LANGUAGES C CXX)
 
 # crossdyn: cross-validates physics engines against an analytic model.
 # Layout: src/ (library + CLI), adapters/<engine>/ (one plugin each),
@@ -37,11 +37,19 @@ find_package(Threads REQUIRED)
 # its in-tree plugins in ./plugins beside itself.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(CROSSDYN_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
+# Installed (cmake --install): bin/crossdyn finds its plugins at this path
+# relative to itself, so a copied prefix still works (GNUInstallDirs).
+include(GNUInstallDirs)
+set(CROSSDYN_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_LIBDIR}/crossdyn/plugins)
+file(RELATIVE_PATH CROSSDYN_PLUGIN_DIR_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${CROSSDYN_INSTALL_PLUGIN_DIR})
 
 include(cmake/CrossdynAdapter.cmake)
 
 add_subdirectory(src)
 add_subdirectory(adapters)
+get_property(CROSSDYN_BUILT_ADAPTERS GLOBAL PROPERTY CROSSDYN_ADAPTERS)  # for tests and benchmarks
+include(cmake/Install.cmake)
 
 if(CROSSDYN_BUILD_TESTS)
   enable_testing()

@@ -1,27 +1,16 @@
-# crossdyn_add_adapter(<name> SOURCES <src...> [LIBRARIES <lib...>])
-#
-# Builds adapters/<name> as a plugin: a MODULE library named
-# crossdyn-<name>.so in ${CROSSDYN_PLUGIN_DIR}. Symbols are hidden except the
-# factory (CROSSDYN_DEFINE_PLUGIN), and the engine library is linked PRIVATE,
-# so no engine header or symbol leaks into crossdyn or another plugin.
+# crossdyn's own adapters (adapters/<name>/) use the same
+# crossdyn_add_adapter() that the installed CMake package gives out-of-tree
+# adapters (cmake/crossdyn_add_adapter.cmake), with in-tree settings: plugins
+# land in plugins/ beside the crossdyn executable, are built with the
+# project's warnings, and are installed with crossdyn. The top-level
+# CMakeLists.txt reads the adapters built from the global property
+# CROSSDYN_ADAPTERS; crossdyn_adapter_summary() feeds the configure summary.
 set(CROSSDYN_ADAPTER_SUMMARY "" CACHE INTERNAL "")
-set(CROSSDYN_BUILT_ADAPTERS "" CACHE INTERNAL "")
+set(CROSSDYN_PLUGIN_OUTPUT_DIRECTORY ${CROSSDYN_PLUGIN_DIR})
+set(CROSSDYN_ADAPTER_PRIVATE_LIBRARIES crossdyn_warnings)
+set(CROSSDYN_ADAPTER_INSTALL ON)
 
-function(crossdyn_add_adapter name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
-  set(target crossdyn-${name})
-  add_library(${target} MODULE ${ARG_SOURCES})
-  target_link_libraries(${target} PRIVATE crossdyn_interface crossdyn_warnings ${ARG_LIBRARIES})
-  set_target_properties(${target} PROPERTIES
-    PREFIX ""
-    LIBRARY_OUTPUT_DIRECTORY ${CROSSDYN_PLUGIN_DIR}
-    CXX_VISIBILITY_PRESET hidden
-    VISIBILITY_INLINES_HIDDEN ON)
-  # Resolve everything now: a plugin with a missing symbol fails the build,
-  # not the first run.
-  target_link_options(${target} PRIVATE -Wl,--no-undefined)
-  set(CROSSDYN_BUILT_ADAPTERS ${CROSSDYN_BUILT_ADAPTERS} ${name} CACHE INTERNAL "")
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/crossdyn_add_adapter.cmake)
 
 function(crossdyn_adapter_summary line)
   set(CROSSDYN_ADAPTER_SUMMARY ${CROSSDYN_ADAPTER_SUMMARY} "${line}" CACHE INTERNAL "")

@@ -14,10 +14,16 @@ endif()
 configure_file(version.hpp.in ${CMAKE_BINARY_DIR}/generated/crossdyn/version.hpp @ONLY)
 
 # The public adapter contract: header-only, Eigen and the standard library.
+# Installed and exported as crossdyn::interface (cmake/Install.cmake); the
+# generated version header is for crossdyn's own code, never installed.
 add_library(crossdyn_interface INTERFACE)
-target_include_directories(crossdyn_interface INTERFACE ${PROJECT_SOURCE_DIR}/include
-                                                        ${CMAKE_BINARY_DIR}/generated)
+add_library(crossdyn::interface ALIAS crossdyn_interface)
+set_target_properties(crossdyn_interface PROPERTIES EXPORT_NAME interface)
+target_include_directories(crossdyn_interface INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                        $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+                                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(crossdyn_interface INTERFACE Eigen3::Eigen)
+target_compile_features(crossdyn_interface INTERFACE cxx_std_17)
 
 # model/: arm description, loading, validation. Knows no engine.
 add_library(crossdyn_model STATIC model/model_file.cpp)
@@ -47,6 +53,9 @@ add_library(crossdyn_core STATIC
   harness/scenarios.cpp
   harness/run_suite.cpp)
 target_include_directories(crossdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The registry looks for installed plugins at this path relative to bin/.
+set_property(SOURCE engine/registry.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             CROSSDYN_PLUGIN_DIR_FROM_BIN="${CROSSDYN_PLUGIN_DIR_FROM_BIN}")
 target_link_libraries(crossdyn_core PUBLIC crossdyn_model crossdyn_analytic nlohmann_json::nlohmann_json
                                            ${CMAKE_DL_LIBS}
                                     PRIVATE yaml-cpp Boost::headers crossdyn_warnings)

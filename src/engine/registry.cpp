@@ -30,7 +30,12 @@ std::string executable_dir() {
 Registry& Registry::instance() {
   static Registry* registry = [] {
     auto* r = new Registry;  // never destroyed: plugins stay loaded to the end
-    r->scan((fs::path(executable_dir()) / "plugins").string());
+    // In a build tree the plugins sit in plugins/ beside the executable; in
+    // an install (cmake --install) at lib/crossdyn/plugins, found relative
+    // to bin/ so that a copied prefix still works.
+    const fs::path exe_dir = executable_dir();
+    r->scan((exe_dir / "plugins").string());
+    r->scan((exe_dir / CROSSDYN_PLUGIN_DIR_FROM_BIN).lexically_normal().string());
     if (const char* extra = std::getenv("CROSSDYN_PLUGIN_PATH")) {
       std::stringstream dirs(extra);
       std::string dir;

@@ -1,6 +1,7 @@
 // Finds engine plugins, loads them and creates engines by id.
 //
-// In-tree plugins sit in plugins/ beside the crossdyn executable; more are
+// In-tree plugins sit in plugins/ beside the crossdyn executable (a build
+// tree) or in lib/crossdyn/plugins relative to bin/ (an install); more are
 // searched in the directories of CROSSDYN_PLUGIN_PATH (colon-separated).
 // Each plugin is dlopen'ed RTLD_NOW | RTLD_LOCAL, so two plugins linked
 // against clashing builds of one library (Bullet float and double) coexist.
