@@ -17,6 +17,7 @@ add_executable(foundation_tests
   analytic/test_sympy_reference.cpp
   analytic/test_integrators.cpp
   model/test_model_file.cpp
+  model/test_model_axis.cpp
   cli/test_cli_dynamics.cpp
   cli/test_cli_info.cpp)
 target_include_directories(foundation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -47,6 +48,50 @@ double read_number(const std::string& source, const YAML::Node& node, const std:
   return v;
 }
 
+// Joint axis k_i in link i's frame: a name (stored exactly) or a unit vector.
+// A vector is accepted when its length is within kAxisUnitTolerance of 1 and
+// is then scaled to length 1, so every engine is handed the same unit axis
+// (Rodrigues' formula and the engines' hinge definitions assume one).
+std::array<double, 3> read_axis(const std::string& source, const YAML::Node& node, const std::string& field) {
+  const char* usage = "x, y, z or a unit vector [kx, ky, kz] in the link's frame";
+  if (node.IsScalar()) {
+    const std::string name = node.Scalar();
+    if (name == "x") return {1.0, 0.0, 0.0};
+    if (name == "y") return {0.0, 1.0, 0.0};
+    if (name == "z") return {0.0, 0.0, 1.0};
+    fail(source, node, field, "unknown axis '" + name + "' (use " + usage + ")");
+  }
+  if (!node.IsSequence()) fail(source, node, field, std::string("must be ") + usage);
+  if (node.size() != 3)
+    fail(source, node, field,
+         "a vector needs 3 numbers [kx, ky, kz], got " + std::to_string(node.size()) + " (or use x, y, z)");
+  std::array<double, 3> k{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    const YAML::Node v = node[c];
+    if (!v.IsScalar()) fail(source, v, field, "component " + std::to_string(c + 1) + " must be a number");
+    try {
+      k[c] = v.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(source, v, field, "component " + std::to_string(c + 1) + " '" + v.Scalar() + "' is not a number");
+    }
+    if (!std::isfinite(k[c]))
+      fail(source, v, field,
+           "component " + std::to_string(c + 1) + " must be finite (got " + v.Scalar() + ")");
+  }
+  const double norm = std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]);
+  if (norm == 0.0)
+    fail(source, node, field, "the zero vector has no direction (use " + std::string(usage) + ")");
+  if (std::abs(norm - 1.0) > kAxisUnitTolerance) {
+    char len[32];
+    std::snprintf(len, sizeof len, "%.17g", norm);
+    fail(source, node, field,
+         std::string("must be a unit vector: its length is ") + len +
+             ", which differs from 1 by more than 1e-9");
+  }
+  for (double& c : k) c /= norm;
+  return k;
+}
+
 }  // namespace
 
 void validate_arm(const Arm& arm, const std::string& source) {
@@ -66,6 +111,11 @@ void validate_arm(const Arm& arm, const std::string& source) {
       if (!std::isfinite(v) || !(v > 0.0)) throw InputError(at + name + ": must be finite and > 0");
     if (!std::isfinite(l.damping) || l.damping < 0.0)
       throw InputError(at + "damping: must be finite and >= 0");
+    const auto& k = l.axis;
+    if (!std::isfinite(k[0]) || !std::isfinite(k[1]) || !std::isfinite(k[2]))
+      throw InputError(at + "axis: must be finite");
+    if (std::abs(std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]) - 1.0) > kAxisUnitTolerance)
+      throw InputError(at + "axis: must be a unit vector (length within 1e-9 of 1)");
   }
 }
 
@@ -103,8 +153,9 @@ Arm parse_arm_yaml(const std::string& text, const std::string& source, const std
   for (std::size_t i = 0; i < links.size(); ++i) {
     const YAML::Node node = links[i];
     const std::string where = "links[" + std::to_string(i) + "]";
-    if (!node.IsMap()) fail(source, node, where, "must be a mapping {length, width, height, mass}");
-    reject_unknown_keys(source, node, where, {"length", "width", "height", "mass", "damping"});
+    if (!node.IsMap())
+      fail(source, node, where, "must be a mapping {length, width, height, mass[, damping, axis]}");
+    reject_unknown_keys(source, node, where, {"length", "width", "height", "mass", "damping", "axis"});
     Link link;
     const std::pair<const char*, double*> required[] = {
         {"length", &link.length}, {"width", &link.width}, {"height", &link.height}, {"mass", &link.mass}};
@@ -119,6 +170,7 @@ Arm parse_arm_yaml(const std::string& text, const std::string& source, const std
       if (link.damping < 0.0)
         fail(source, d, where + ".damping", "must be >= 0 N·m·s/rad (got " + d.Scalar() + ")");
     }
+    if (const YAML::Node k = node["axis"]) link.axis = read_axis(source, k, where + ".axis");
     arm.links.push_back(link);
   }
   return arm;

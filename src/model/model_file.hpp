@@ -7,6 +7,11 @@
 
 namespace crossdyn {
 
+// How far from 1 the length of a joint axis given as a vector may be [1].
+// The loader accepts such a vector and scales it to length 1; named axes
+// (x, y, z) are stored exactly.
+inline constexpr double kAxisUnitTolerance = 1e-9;
+
 // Loads and validates a model file. Throws InputError naming the file, the
 // line and the field for anything the contract does not allow.
 Arm load_arm_file(const std::string& path);
@@ -15,7 +20,8 @@ Arm load_arm_file(const std::string& path);
 // `default_name` is used when the text has no `name:`.
 Arm parse_arm_yaml(const std::string& text, const std::string& source, const std::string& default_name);
 
-// Checks the values of an arm built in code (links count, finiteness, signs).
+// Checks the values of an arm built in code (links count, finiteness, signs,
+// unit joint axes).
 // Throws InputError naming the field.
 void validate_arm(const Arm& arm, const std::string& source);
 
