@@ -48,17 +48,23 @@ add_library(crossdyn-crashy MODULE harness/crashy_plugin.cpp)
 target_link_libraries(crossdyn-crashy PRIVATE crossdyn_interface)
 set_target_properties(crossdyn-crashy PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins
                                                  CXX_VISIBILITY_PRESET hidden)
+add_library(crossdyn-prescribed MODULE harness/prescribed_plugin.cpp)
+target_include_directories(crossdyn-prescribed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crossdyn-prescribed PRIVATE crossdyn_interface crossdyn_warnings)
+set_target_properties(crossdyn-prescribed PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins
+                                                     CXX_VISIBILITY_PRESET hidden)
 add_executable(harness_tests
   harness/test_jobs.cpp
   harness/test_suite_file.cpp
   harness/test_metrics.cpp
+  harness/test_metrics_by_hand.cpp
   harness/test_validate_cli.cpp)
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(harness_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}
                                                  CROSSDYN_EXE="$<TARGET_FILE:crossdyn>"
                                                  CROSSDYN_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
 target_link_libraries(harness_tests PRIVATE crossdyn_core GTest::gmock GTest::gtest_main crossdyn_warnings)
-add_dependencies(harness_tests crossdyn crossdyn-crashy)
+add_dependencies(harness_tests crossdyn crossdyn-crashy crossdyn-prescribed)
 foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(harness_tests crossdyn-${adapter})
 endforeach()
