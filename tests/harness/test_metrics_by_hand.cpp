@@ -34,13 +34,15 @@ using nlohmann::json;
 constexpr double kRel = 1e-12;  // scalars, relative (round-off: 100x the 9.8e-15 measured)
 constexpr double kAbs = 1e-12;  // series entries, absolute, in the series' unit (100x 6.7e-15)
 
-// What every prescribed_*.yaml suite uses (but the sweep's duration).
-constexpr double kOmega = 2.0;                                                 // qd0 = (kOmega, 0) [rad/s]
-constexpr double kDt = 1e-3;                                                   // [s]
-constexpr double kDuration = 2.0;                                              // T [s]
-constexpr long kStride = 10;                                                   // sample_interval 0.01 s / dt
-constexpr long kSamples = 201;                                                 // t = 0, 0.01, ..., 2 s
-double sample_time(long k) { return static_cast<double>(k * kStride) * kDt; }  // t = k dt, counted
+// What every prescribed_*.yaml suite uses (the sweeps aside): qd0 =
+// (kOmega, 0) [rad/s], dt [s], duration T [s], samples every 0.01 s, that is
+// every kStride steps, at t = k dt counted in steps (docs/metrics.md).
+constexpr double kOmega = 2.0;
+constexpr double kDt = 1e-3;
+constexpr double kDuration = 2.0;
+constexpr long kStride = 10;
+constexpr long kSamples = 201;  // t = 0, 0.01, ..., 2 s
+double sample_time(long k) { return static_cast<double>(k * kStride) * kDt; }
 
 // tests/harness/data/prescribed_arm2_no_gravity.yaml, straight: the moment of
 // inertia about the base, Σ (Izz_i + m_i d_i²) with Izz = m (a² + w²) / 12 and
@@ -103,7 +105,8 @@ void expect_series(const json& run, const std::string& name, F f) {
 // engine reports exactly that motion, so its error is the reference's own
 // (measured 6.1e-13 rad on joint 1 after 4 rad of turning; joint 2 stays 0
 // exactly, as every Coriolis term carries sin q2 = 0). The offsets below are
-// on joint 2 or ≥ 1e-3 rad, far above it.
+// on joint 2 and ≥ 1e-3 rad after t = 0, so joint 1's 6e-13 never shows in
+// the largest-joint error.
 TEST(MetricsByHand, ReferenceIsTheRigidRotation) {
   const json& spin = run_of("prescribed_spin", "zero_gravity_spin");
   EXPECT_LT(metric(spin, "trajectory_max_error"), 1e-11);  // 16x the measured 6.1e-13 (round-off)
@@ -201,29 +204,40 @@ TEST(MetricsByHand, MomentumDriftIsRelativeToTheInitialMomentum) {
   expect_series(run, "momentum_drift", [](double t) { return -p::kMu * t; });
 }
 
-// timestep_sweep over dt = 0.04, 0.02, 0.01, 0.005 s for T = 0.4 s. The error
-// is |q2| = sweep_rate(dt) t, largest at T: 200 dt² · 0.4 = 0.128, 0.032,
-// 0.008 rad, and 200 · 0.005² · 2 · 0.4 = 0.004 rad (doubled). 0.128 is above
-// the 0.1 rad cut, so three points are fitted; they are evenly spaced in
-// ln dt, where the least-squares slope is the end-to-end slope:
-// ln(0.032 / 0.004) / ln 4 = ln 8 / ln 4 = 1.5. The engine declares order 1:
-// convergence_order_error = |1.5 − 1| = 0.5. (Fitting the two coarser points
-// only gives 2, the two finer 1, all four 1.7; ln errors against log10 dt 3.45.)
-TEST(MetricsByHand, FittedOrderIsTheSlopeThroughTheAsymptoticPoints) {
-  const json& run = run_of("prescribed_sweep", "timestep_sweep");
-  const std::vector<double> dts = {0.04, 0.02, 0.01, 0.005};
-  const double horizon = 0.4;  // [s]
+// timestep_sweep, T = 0.4 s. The error is |q2| = sweep_rate(dt) t, largest
+// at T: 200 dt² · 0.4 = 0.128, 0.032, 0.008 rad at dt = 0.04, 0.02, 0.01 s,
+// and 200 · 0.005² · 2 · 0.4 = 0.004 rad at 0.005 s (doubled). Through
+// dt = 0.02, 0.01, 0.005, evenly spaced in ln dt, the least-squares slope is
+// the end-to-end slope: ln(0.032 / 0.004) / ln 4 = ln 8 / ln 4 = 1.5. The
+// engine declares order 1: convergence_order_error = |1.5 − 1| = 0.5. Any
+// other selection gives another slope: the two coarser points 2, the two
+// finer 1, all four 1.7; ln errors against log10 dt 3.45.
+constexpr double kSweepHorizon = 0.4;                      // [s]
+const double kSweepOrder = std::log(8.0) / std::log(4.0);  // = 1.5
+
+void expect_sweep(const json& run, const std::vector<double>& dts, const json& fitted) {
   ASSERT_EQ(series(run, "dt"), dts);
   const std::vector<double> error = series(run, "error");
   ASSERT_EQ(error.size(), dts.size());
-  for (std::size_t i = 0; i < dts.size(); ++i) expect_rel(error[i], p::sweep_rate(dts[i]) * horizon, "error");
-  EXPECT_EQ(run.at("series").at("fitted"), json({false, true, true, true}));
+  for (std::size_t i = 0; i < dts.size(); ++i)
+    expect_rel(error[i], p::sweep_rate(dts[i]) * kSweepHorizon, "error at dt " + std::to_string(dts[i]));
+  EXPECT_EQ(run.at("series").at("fitted"), fitted);
   EXPECT_EQ(run.at("metrics").at("points_fitted"), 3);
   EXPECT_EQ(run.at("metrics").at("expected_order"), p::kDeclaredOrder);
-  const double order = std::log(8.0) / std::log(4.0);  // = 1.5
-  expect_rel(metric(run, "convergence_order"), order, "ln 8 / ln 4");
-  expect_rel(metric(run, "convergence_order_error"), std::abs(order - p::kDeclaredOrder), "|1.5 − 1|");
+  expect_rel(metric(run, "convergence_order"), kSweepOrder, "ln 8 / ln 4");
+  expect_rel(metric(run, "convergence_order_error"), std::abs(kSweepOrder - p::kDeclaredOrder), "|1.5 − 1|");
   expect_rel(metric(run, "finest_error"), 0.004, "2 · 200 · 0.005² · 0.4 rad");
+}
+
+// The coarsest step (0.128 rad, above the 0.1 rad cut) is left out.
+TEST(MetricsByHand, FittedOrderLeavesOutErrorsAboveTheCut) {
+  expect_sweep(run_of("prescribed_sweep", "timestep_sweep"), {0.04, 0.02, 0.01, 0.005},
+               json({false, true, true, true}));
+}
+
+// Every step fitted: the slope through all of them, first and last included.
+TEST(MetricsByHand, FittedOrderIsTheLeastSquaresSlopeOfLogErrorOnLogDt) {
+  expect_sweep(run_of("prescribed_sweep", "all_fitted"), {0.02, 0.01, 0.005}, json({true, true, true}));
 }
 
 // integrator_matched: the twin (analytic semi-implicit Euler) turns the arm

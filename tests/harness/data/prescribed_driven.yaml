@@ -14,6 +14,6 @@ scenarios:
     dt: 1.0e-3
     duration: 2.0
     sample_interval: 0.01
-    torque_amplitude: [0.5, 0.2]   # N·m: W reaches ~1 J, 10x the residual
+    torque_amplitude: [0.5, 0.2]   # N·m: W reaches 0.31 J, 3x the 0.1 J residual
     torque_frequency: [1.0, 2.5]   # Hz
     torque_phase: [0.3, 0.0]       # rad
