@@ -11,8 +11,10 @@
 // value follows by hand. t = k dt, counted in steps as the harness does.
 //
 // Variants:
-//  - trajectory: q1 reported in (−π, π] (as maximal-coordinate engines do),
-//    q2 = offset(t); T = kKinetic0 + kBeta t², U = kPotential0 − 2 kBeta kPeak t
+//  - trajectory: q2 = offset(t) ≤ 0; q1 reported in (−π, π] (as
+//    maximal-coordinate engines do) and q2 in [0, 2π), so that both joints'
+//    angles differ from the reference's by −2π or +2π at times;
+//    T = kKinetic0 + kBeta t², U = kPotential0 − 2 kBeta kPeak t
 //    (so E − E0 = energy_change(t)); joint separation kSeparationRate t.
 //  - driven: the same motion; T = kKinetic0 + W(t) + kRho t, U = kPotential0,
 //    W the work the held torques did on the prescribed motion (the engine

@@ -58,10 +58,13 @@ class PrescribedEngine final : public crossdyn::Engine {
   }
   Vector do_q() const override {
     Vector q = true_q(time());
-    // trajectory and driven report angles in (−π, π], as maximal-coordinate
-    // engines do: the harness must compare them modulo 2π.
-    if (variant_ == "trajectory" || variant_ == "driven")
-      for (auto& x : q) x = std::remainder(x, 2.0 * M_PI);
+    // trajectory and driven report joint 1 in (−π, π], as maximal-coordinate
+    // engines do, and joint 2 in [0, 2π): its negative offset reads as just
+    // under 2π. The harness must compare angles modulo 2π, both ways.
+    if (variant_ == "trajectory" || variant_ == "driven") {
+      q[0] = std::remainder(q[0], 2.0 * M_PI);
+      q[1] -= 2.0 * M_PI * std::floor(q[1] / (2.0 * M_PI));
+    }
     return q;
   }
   Vector do_qd() const override {

@@ -9,7 +9,7 @@
 // Tolerance: every expected figure below is exact in real arithmetic, so
 // what is left is floating-point round-off in the engine's formulas and the
 // harness's sums. Measured worst deviations: 9.8e-15 relative
-// (convergence_order_error, a difference 1.5 − 1 of a fitted slope), 6.7e-15
+// (convergence_order_error, a difference 1.5 − 1 of a fitted slope), 6.8e-15
 // absolute in any series; the scalar bound kRel = 1e-12 and the series
 // bound kAbs = 1e-12 are 100x that (round-off). A 10x or sign error in any
 // metric is off by far more.
@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 constexpr double kRel = 1e-12;  // scalars, relative (round-off: 100x the 9.8e-15 measured)
-constexpr double kAbs = 1e-12;  // series entries, absolute, in the series' unit (100x 6.7e-15)
+constexpr double kAbs = 1e-12;  // series entries, absolute, in the series' unit (100x 6.8e-15)
 
 // What every prescribed_*.yaml suite uses (the sweeps aside): qd0 =
 // (kOmega, 0) [rad/s], dt [s], duration T [s], samples every 0.01 s, that is
@@ -115,9 +115,11 @@ TEST(MetricsByHand, ReferenceIsTheRigidRotation) {
 
 // trajectory_max_error = max_k max_i |remainder(q_i − q_ref,i, 2π)|. Joint 1
 // is reported in (−π, π]: from t = 1.32 s (0.5 + 2t > π) it differs from the
-// reference by −2π, which is no error. Joint 2 is offset(t) = −α t (2 t_p − t):
-// |offset| peaks at t_p = 1.25 s (a sample) with α t_p² = 0.04 · 1.5625 =
-// 0.0625 rad, and ends at α T (2 t_p − T) = 0.04 · 2 · 0.5 = 0.04 rad.
+// reference by −2π, which is no error. Joint 2 is offset(t) = −α t (2 t_p − t),
+// reported in [0, 2π) as 2π + offset(t): |offset| peaks at t_p = 1.25 s (a
+// sample) with α t_p² = 0.04 · 1.5625 = 0.0625 rad, and ends at
+// α T (2 t_p − T) = 0.04 · 2 · 0.5 = 0.04 rad. (fmod instead of remainder
+// reads 2π − |offset|; no wrap at all 2π.)
 TEST(MetricsByHand, TrajectoryErrorComparesAnglesModulo2Pi) {
   const json& run = run_of("prescribed_trajectory", "free_swing");
   expect_rel(metric(run, "trajectory_max_error"), p::kAlpha * p::kPeak * p::kPeak,
