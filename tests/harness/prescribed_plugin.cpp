@@ -21,6 +21,7 @@ class PrescribedEngine final : public crossdyn::Engine {
  public:
   PrescribedEngine(const Arm& arm, const EngineConfig& config)
       : Engine(arm, config), variant_(config.variant) {
+    crossdyn::require_planar(arm, "prescribed");  // the closed forms are for the planar arm
     if (arm.dof() < 2)
       throw crossdyn::InputError("prescribed: needs at least 2 joints (q2 carries the offset)");
     crossdyn::OptionReader(info().id(), config.options).finish();
@@ -43,7 +44,8 @@ class PrescribedEngine final : public crossdyn::Engine {
     const Capability none{Support::none, "test plugin: prescribed motion only"};
     const Capability closed_form{Support::native, "prescribed in closed form"};
     crossdyn::Capabilities c;
-    c.inverse_dynamics = c.forward_dynamics = c.mass_matrix = c.bias = c.joint_separation = none;
+    c.inverse_dynamics = c.forward_dynamics = c.mass_matrix = c.bias = c.joint_separation = c.tip_position =
+        c.tip_jacobian = none;
     c.energy = variant_ == "spin" ? Capability{Support::none, "spin: left to the harness (analytic energy)"}
                                   : closed_form;
     if (variant_ == "trajectory") c.joint_separation = closed_form;
