@@ -58,7 +58,7 @@ ordered_json describe_engines() {
 void print_table(const ordered_json& all) {
   std::cout << "engine id                          library / version              precision coords   "
                "integrator           "
-               "inverse  forward  mass     bias     energy\n";
+               "inverse  forward  mass     bias     energy   tip      jacobian\n";
   for (const auto& e : all["engines"])
     for (const auto& v : e["variants"]) {
       std::string id = v["id"].get<std::string>();
@@ -68,15 +68,21 @@ void print_table(const ordered_json& all) {
         std::printf("cannot build: %s\n", v["error"].get<std::string>().c_str());
         continue;
       }
-      const std::string lib = v["library"].get<std::string>() + " " + v["version"].get<std::string>();
+      // A version taken from the headers at build time (the library offers
+      // no run-time query) is marked so.
+      const std::string lib = v["library"].get<std::string>() + " " + v["version"].get<std::string>() +
+                              (v.value("version_source", "library") == "build" ? " (build)" : "");
       std::printf("%-30s %-9s %-8s %-20s", lib.c_str(), v["precision"].get<std::string>().c_str(),
                   v["coordinates"].get<std::string>().c_str(),
                   v["integrator"].get<std::string>().substr(0, 20).c_str());
-      for (const char* c : {"inverse_dynamics", "forward_dynamics", "mass_matrix", "bias", "energy"})
+      for (const char* c : {"inverse_dynamics", "forward_dynamics", "mass_matrix", "bias", "energy",
+                            "tip_position", "tip_jacobian"})
         std::printf(" %-8s", v["capabilities"][c]["support"].get<std::string>().c_str());
       std::printf("\n");
     }
-  std::cout << "(* default variant; `crossdyn engines --json` gives reasons, settings and defaults)\n";
+  std::cout << "(* default variant; (build): version from the headers the adapter was built with, the "
+               "library offers no run-time query;\n `crossdyn engines --json` gives reasons, settings and "
+               "defaults)\n";
   for (const auto& p : all["plugin_problems"])
     std::cerr << "crossdyn: plugin problem: " << p.get<std::string>() << "\n";
 }

@@ -25,10 +25,12 @@ TEST(CliEngines, JsonListsEveryVariantWithVersionPrecisionCoordinatesAndCapabili
     }
     for (const auto& v : e["variants"]) {
       ASSERT_FALSE(v.contains("error")) << v["id"] << ": " << v["error"];
-      for (const char* key : {"library", "version", "precision", "coordinates", "integrator", "settings"})
+      for (const char* key :
+           {"library", "version", "version_source", "precision", "coordinates", "integrator", "settings"})
         EXPECT_TRUE(v.contains(key)) << v["id"] << " lacks " << key;
-      for (const char* cap :
-           {"inverse_dynamics", "forward_dynamics", "mass_matrix", "bias", "energy", "joint_separation"}) {
+      EXPECT_TRUE(v["version_source"] == "library" || v["version_source"] == "build") << v["id"];
+      for (const char* cap : {"inverse_dynamics", "forward_dynamics", "mass_matrix", "bias", "energy",
+                              "joint_separation", "tip_position", "tip_jacobian"}) {
         const std::string support = v["capabilities"][cap]["support"];
         EXPECT_TRUE(support == "native" || support == "derived" || support == "none")
             << v["id"] << " " << cap;
