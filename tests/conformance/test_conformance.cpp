@@ -1,21 +1,20 @@
 // The conformance suite: written once, run for every engine variant the
 // build produced (every plugin the registry finds), the analytic model
 // included. An unsupported capability is a skip carrying the engine's own
-// reason, never a silent pass. Tolerances: tolerances.hpp.
+// reason, never a silent pass. The comparisons are in checks.hpp (shared
+// with the catches tests), their bounds in tolerances.hpp.
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "analytic/lagrangian.hpp"
+#include "conformance/checks.hpp"
 #include "conformance/tolerances.hpp"
 #include "engine/registry.hpp"
 #include "model/model_file.hpp"
 
 namespace crossdyn::conformance {
 namespace {
-
-using Vector = Eigen::VectorXd;
-using Matrix = Eigen::MatrixXd;
 
 struct Case {
   std::string engine;  // canonical id
@@ -44,11 +43,6 @@ std::string case_name(const ::testing::TestParamInfo<Case>& p) {
   return s;
 }
 
-double max_abs(const Eigen::MatrixXd& m) { return m.size() ? m.cwiseAbs().maxCoeff() : 0.0; }
-double relative(const Eigen::MatrixXd& got, const Eigen::MatrixXd& want) {
-  return max_abs(got - want) / std::max(1.0, max_abs(want));
-}
-
 // GTEST_SKIP returns from the function it is in, so this must be a macro
 // used in the test body itself.
 #define SKIP_UNLESS(capability, what) \
@@ -71,15 +65,13 @@ class Conformance : public ::testing::TestWithParam<Case> {
     config.dt = dt;
     return Registry::instance().create(EngineId::parse(GetParam().engine), a, config);
   }
-  // A random state: angles anywhere, rates up to 3 rad/s, accelerations and
-  // torques of the size the default arm sees swinging under gravity.
-  Vector angles() { return rand(3.1); }
-  Vector rates() { return rand(3.0); }
-  Vector rand(double scale) {
-    std::uniform_real_distribution<double> u(-scale, scale);
-    Vector v(arm.dof());
-    for (auto& x : v) x = u(rng);
-    return v;
+  // Fails with the measured residual, the bound and where both come from;
+  // with CROSSDYN_TOLERANCE_SCALE=0 every check prints its residual here.
+  void expect_below(const char* what, const Residual& r, double bound) {
+    EXPECT_LT(r.worst, bound) << what << ": worst residual " << r.worst << " at state " << r.state
+                              << ", bound " << bound << " (" << to_string(engine_class(info))
+                              << ", tolerances.hpp)";
+    RecordProperty(std::string("worst_") + what, std::to_string(r.worst));
   }
 
   Arm arm;
@@ -87,8 +79,15 @@ class Conformance : public ::testing::TestWithParam<Case> {
   EngineInfo info;
   Capabilities caps;
   std::unique_ptr<analytic::Lagrangian> reference;
-  std::mt19937_64 rng{42};
-  static constexpr int kStates = 20;
+  std::mt19937_64 rng{42};  // for the few checks below that need one state only
+  Vector angles() { return uniform(3.1); }
+  Vector rates() { return uniform(3.0); }
+  Vector uniform(double scale) {
+    std::uniform_real_distribution<double> u(-scale, scale);
+    Vector v(arm.dof());
+    for (auto& x : v) x = u(rng);
+    return v;
+  }
 };
 
 TEST_P(Conformance, BuildsAndReportsItself) {
@@ -106,65 +105,39 @@ TEST_P(Conformance, BuildsAndReportsItself) {
 }
 
 TEST_P(Conformance, StateRoundTrip) {
-  for (int k = 0; k < kStates; ++k) {
-    const Vector q = angles(), qd = rates();
-    engine->set_state(q, qd);
-    // Angles compare modulo 2π: a maximal-coordinate engine reads them back
-    // from rotations, in (−π, π].
-    Vector dq = engine->q() - q;
-    for (auto& x : dq) x = std::remainder(x, 2 * M_PI);
-    EXPECT_LT(max_abs(dq), state_tolerance(info));
-    EXPECT_LT(relative(engine->qd(), qd), state_tolerance(info));
-  }
+  const StateResidual r = state_residual(*engine);
+  expect_below("state_q", r.q, state_q_tolerance(info));
+  expect_below("state_qd", r.qd, state_qd_tolerance(info));
 }
 
 TEST_P(Conformance, InverseDynamicsMatchesAnalytic) {
   SKIP_UNLESS(caps.inverse_dynamics, "inverse dynamics");
-  const double tol = dynamics_tolerance(caps.inverse_dynamics, info);
-  double worst = 0.0;
-  for (int k = 0; k < kStates; ++k) {
-    const Vector q = angles(), qd = rates(), qdd = rand(10.0);
-    const double err =
-        relative(engine->inverse_dynamics(q, qd, qdd), reference->inverse_dynamics(q, qd, qdd));
-    worst = std::max(worst, err);
-    EXPECT_LT(err, tol) << "state " << k;
-  }
-  RecordProperty("worst_relative_error", std::to_string(worst));
+  expect_below("inverse_dynamics", inverse_dynamics_residual(*engine, *reference),
+               dynamics_tolerance(Quantity::inverse_dynamics, info));
 }
 
 TEST_P(Conformance, ForwardDynamicsMatchesAnalytic) {
   SKIP_UNLESS(caps.forward_dynamics, "forward dynamics");
-  const double tol = dynamics_tolerance(caps.forward_dynamics, info);
-  for (int k = 0; k < kStates; ++k) {
-    const Vector q = angles(), qd = rates(), tau = rand(30.0);
-    EXPECT_LT(relative(engine->forward_dynamics(q, qd, tau), reference->forward_dynamics(q, qd, tau)), tol)
-        << "state " << k;
-  }
+  expect_below("forward_dynamics", forward_dynamics_residual(*engine, *reference),
+               dynamics_tolerance(Quantity::forward_dynamics, info));
 }
 
 TEST_P(Conformance, MassMatrixMatchesAnalytic) {
   SKIP_UNLESS(caps.mass_matrix, "mass matrix");
-  const double tol = dynamics_tolerance(caps.mass_matrix, info);
-  for (int k = 0; k < kStates; ++k) {
-    const Vector q = angles();
-    EXPECT_LT(relative(engine->mass_matrix(q), reference->mass_matrix(q)), tol) << "state " << k;
-  }
+  expect_below("mass_matrix", mass_matrix_residual(*engine, *reference),
+               dynamics_tolerance(Quantity::mass_matrix, info));
 }
 
 TEST_P(Conformance, BiasMatchesAnalytic) {
   SKIP_UNLESS(caps.bias, "bias");
-  const double tol = dynamics_tolerance(caps.bias, info);
-  for (int k = 0; k < kStates; ++k) {
-    const Vector q = angles(), qd = rates();
-    EXPECT_LT(relative(engine->bias(q, qd), reference->bias(q, qd)), tol) << "state " << k;
-  }
+  expect_below("bias", bias_residual(*engine, *reference), dynamics_tolerance(Quantity::bias, info));
 }
 
 TEST_P(Conformance, QueriesDoNotDisturbTheState) {
   const Vector q = angles(), qd = rates();
   engine->set_state(q, qd);
   const Vector q0 = engine->q(), qd0 = engine->qd();
-  const Vector x = angles(), v = rates(), a = rand(5.0);
+  const Vector x = angles(), v = rates(), a = uniform(5.0);
   if (caps.inverse_dynamics.offered()) engine->inverse_dynamics(x, v, a);
   if (caps.forward_dynamics.offered()) engine->forward_dynamics(x, v, a);
   if (caps.mass_matrix.offered()) engine->mass_matrix(x);
@@ -174,21 +147,23 @@ TEST_P(Conformance, QueriesDoNotDisturbTheState) {
   EXPECT_EQ(engine->qd(), qd0);
 }
 
+// One step from rest, dt and reference chosen by the engine's class
+// (tolerances.hpp, one_step_plan): the analytic model stepped by the same
+// scheme where one reproduces the engine's stepper, else qdd(q0).
 TEST_P(Conformance, OneStepFromRestFollowsTheAnalyticAcceleration) {
-  auto stepper = make(arm, kStepDt);
-  for (int k = 0; k < 5; ++k) {
-    const Vector q = angles(), zero = Vector::Zero(arm.dof());
-    const Vector tau = rand(5.0);
-    stepper->set_state(q, zero);
-    stepper->step(tau);
-    const Vector qdd = reference->forward_dynamics(q, zero, tau);
-    EXPECT_LT(relative(stepper->qd() / kStepDt, qdd), one_step_tolerance()) << "state " << k;
-  }
+  const OneStepPlan plan = one_step_plan(info);
+  const Residual r = one_step_residual([&](double dt) { return make(arm, dt); }, *reference, plan);
+  EXPECT_LT(r.worst, plan.tolerance) << "one step of " << plan.dt << " s against "
+                                     << (plan.scheme.empty() ? "dt qdd(q0)" : "analytic " + plan.scheme)
+                                     << ": worst residual " << r.worst << " at state " << r.state
+                                     << ", bound " << plan.tolerance << " (" << to_string(engine_class(info))
+                                     << ", " << plan.kind << ", tolerances.hpp)";
+  RecordProperty("worst_one_step", std::to_string(r.worst));
 }
 
 TEST_P(Conformance, IdenticalInputGivesIdenticalNextState) {
   auto a = make(arm, 1e-3), b = make(arm, 1e-3);
-  const Vector q = angles(), qd = rates(), tau = rand(5.0);
+  const Vector q = angles(), qd = rates(), tau = uniform(5.0);
   a->set_state(q, qd);
   b->set_state(q, qd);
   for (int k = 0; k < 10; ++k) a->step(tau), b->step(tau);
@@ -196,25 +171,16 @@ TEST_P(Conformance, IdenticalInputGivesIdenticalNextState) {
   EXPECT_EQ(a->qd(), b->qd());
 }
 
+// The engine's energy against the analytic energy of the state the engine
+// actually holds (a maximal-coordinate engine may round the pose).
 TEST_P(Conformance, EnergyMatchesAnalyticEnergyOfTheSameState) {
   SKIP_UNLESS(caps.energy, "energy");
-  const double scale = arm.energy_scale_or_kinetic();
-  for (int k = 0; k < kStates; ++k) {
-    const Vector q = angles(), qd = rates();
-    engine->set_state(q, qd);
-    const Energy got = engine->energy();
-    // The analytic energy of the state the engine actually holds (a
-    // maximal-coordinate engine may round the pose).
-    const Energy want = reference->energy(engine->q(), engine->qd());
-    EXPECT_LT(std::abs(got.kinetic - want.kinetic) / scale, energy_tolerance(info)) << "state " << k;
-    EXPECT_LT(std::abs(got.potential - want.potential) / scale, energy_tolerance(info)) << "state " << k;
-  }
+  expect_below("energy", energy_residual(*engine, *reference), energy_tolerance(info));
 }
 
 TEST_P(Conformance, JointsDoNotSeparateWhenPosed) {
   SKIP_UNLESS(caps.joint_separation, "joint separation");
-  engine->set_state(angles(), rates());
-  EXPECT_LT(engine->joint_separation(), 1e-12);  // metres; posed exactly, only round-off
+  expect_below("joint_separation", joint_separation_residual(*engine), joint_separation_tolerance());
 }
 
 TEST_P(Conformance, RefusesBadInput) {
