@@ -148,7 +148,7 @@ TEST_F(BulletMultiBody, ExactlyOneStepOfDtPerCall) {
     }
     const double err = (bullet->q() - reference->q()).cwiseAbs().maxCoeff();
     std::printf("bullet:euler vs analytic:euler, dt %.4g, %d calls: max |dq| = %.3g rad\n", dt, steps, err);
-    EXPECT_LT(err, 1e-12) << "dt " << dt;
+    EXPECT_LT(err, 2e-13) << "dt " << dt;  // round-off: measured 2.0e-15, 100x
     EXPECT_GT((bullet->q() - q0).norm(), 0.1) << "the arm did not move";
   }
 }
@@ -170,7 +170,8 @@ TEST_F(BulletMultiBody, EulerMatchesAnalyticEulerToRoundOff) {
       worst = std::max(worst, (bullet->q() - reference->q()).cwiseAbs().maxCoeff());
     }
     std::printf("bullet:euler vs analytic:euler %s, 0.5 s at dt 1e-4: %.3g rad\n", c.name.c_str(), worst);
-    EXPECT_LT(worst, 1e-10) << c.name;  // chaotic arms amplify round-off
+    // Round-off, measured 2.2e-15 rad (random8_damped) over 0.5 s: 90x.
+    EXPECT_LT(worst, 2e-13) << c.name;
   }
 }
 
@@ -189,8 +190,11 @@ TEST_F(BulletMultiBody, Rk4FollowsTheReference) {
   }
   std::printf("bullet:rk4, 0.5 s at dt 1e-4: vs reference %.3g rad, vs analytic:rk4 %.3g rad\n", worst_ref,
               worst_rk4);
-  EXPECT_LT(worst_ref, 1e-10);
-  EXPECT_LT(worst_rk4, 1e-12);
+  // RK4's own truncation against the RKF78 reference: measured 1.2e-14 rad
+  // (1.76e-13 at dt 2e-4: 14.7x, fourth order), 3.3x. Against the same
+  // scheme, round-off: measured 7.7e-16 rad, 130x.
+  EXPECT_LT(worst_ref, 4e-14);
+  EXPECT_LT(worst_rk4, 1e-13);
 }
 
 TEST_F(BulletMultiBody, EnergyFromLinkStatesMatchesModel) {
@@ -203,8 +207,9 @@ TEST_F(BulletMultiBody, EnergyFromLinkStatesMatchesModel) {
     for (int k = 0; k < 100; ++k) {
       engine->step(Vector::Zero(n));
       const Energy e = engine->energy(), ref = model.energy(engine->q(), engine->qd());
-      ASSERT_NEAR(e.kinetic, ref.kinetic, 1e-12 * (1 + std::abs(ref.kinetic))) << c.name;
-      ASSERT_NEAR(e.potential, ref.potential, 1e-12 * (1 + std::abs(ref.potential))) << c.name;
+      // Round-off: measured 1.0e-15 (T, random8_damped), 8.5e-16 (U): 100x.
+      ASSERT_NEAR(e.kinetic, ref.kinetic, 1e-13 * (1 + std::abs(ref.kinetic))) << c.name;
+      ASSERT_NEAR(e.potential, ref.potential, 1e-13 * (1 + std::abs(ref.potential))) << c.name;
     }
   }
 }
@@ -254,7 +259,7 @@ TEST_F(BulletMultiBody, BulletDefaultLinkDampingWouldBeCaught) {
   std::printf("2 s, dt 1e-3: relative energy lost with link damping 0.04: %.3g, drift without: %.3g\n", lost,
               drift);
   EXPECT_GT(lost, 0.01);
-  EXPECT_LT(drift, 1e-8);
+  EXPECT_LT(drift, 2e-11);  // RK4 truncation at dt 1e-3: measured 7.2e-12, 2.8x
 }
 
 TEST_F(BulletMultiBody, DampedRk4DeclaresFirstOrder) {
@@ -319,7 +324,7 @@ TEST(BulletF32, ForwardDynamicsToSinglePrecision) {
                                 (1.0 + ref.cwiseAbs().maxCoeff()));
   }
   std::printf("bullet-f32 forward dynamics: max relative error %.3g\n", worst);
-  EXPECT_LT(worst, 1e-4);
+  EXPECT_LT(worst, 5e-5);  // float round-off: measured 4.9e-7, 100x
   EXPECT_GT(worst, 1e-10) << "suspiciously exact for float32: is it really the float build?";
 }
 
