@@ -121,8 +121,9 @@ TEST(MujocoEngine, EulerStepIsSemiImplicitEuler) {
     analytic::semi_implicit_euler_step(
         [&](const Vector& a, const Vector& b) { return ref.forward_dynamics(a, b, tau); }, q, qd, h);
   }
+  // Round-off over 10 steps: measured q 0, qd 1.5e-16 rad/s (qd: 130x).
   EXPECT_LT((engine->q() - q).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_LT((engine->qd() - qd).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((engine->qd() - qd).cwiseAbs().maxCoeff(), 2e-14);
 }
 
 TEST(MujocoEngine, EulerTreatsDampingImplicitly) {
@@ -144,9 +145,10 @@ TEST(MujocoEngine, EulerTreatsDampingImplicitly) {
   const Vector qd1 = qd + h * qdd, q1 = q + h * qd1;
   EXPECT_LT((engine->qd() - qd1).cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_LT((engine->q() - q1).cwiseAbs().maxCoeff(), 1e-15);
-  // The explicit step differs at first order in h.
+  // The explicit step differs at first order in h: measured 4.7e-3 rad/s
+  // in one step (required: a third of that).
   const Vector qd_explicit = qd + h * ref.forward_dynamics(q, qd, tau);
-  EXPECT_GT((engine->qd() - qd_explicit).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_GT((engine->qd() - qd_explicit).cwiseAbs().maxCoeff(), 1.5e-3);
 }
 
 TEST(MujocoEngine, InfoAndExport) {
