@@ -3,10 +3,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/mman.h>
 #include <unistd.h>
+
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <new>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "harness/jobs.hpp"
@@ -46,18 +52,54 @@ TEST(Jobs, EachFailureIsReportedAndTheOthersSurvive) {
   EXPECT_EQ(out[5].output.size(), 1u << 20);
 }
 
+// A counter in memory shared with forked children (MAP_SHARED survives
+// fork; a lock-free std::atomic is address-free, so it works across
+// processes).
+class SharedCounter {
+ public:
+  SharedCounter() {
+    void* p =
+        ::mmap(nullptr, sizeof(std::atomic<int>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::runtime_error("mmap failed");
+    count_ = new (p) std::atomic<int>(0);
+  }
+  ~SharedCounter() { ::munmap(count_, sizeof(std::atomic<int>)); }
+  SharedCounter(const SharedCounter&) = delete;
+  SharedCounter& operator=(const SharedCounter&) = delete;
+  std::atomic<int>& operator*() const { return *count_; }
+
+ private:
+  static_assert(std::atomic<int>::is_always_lock_free);
+  std::atomic<int>* count_ = nullptr;
+};
+
 TEST(Jobs, RunInParallel) {
-  // Four 0.3 s sleeps on 4 slots end in well under 4 x 0.3 s. (A bound on
-  // wall time would be a timed test; this only checks they overlapped.)
+  // A rendezvous: each job checks in, then waits for all four. Only jobs
+  // that run at the same time can all meet; run one after another, each
+  // waits out its own 3 s patience and reports how few had arrived. No
+  // bound on wall time: a slow machine only makes the meeting later.
+  constexpr int kJobs = 4;
+  const SharedCounter arrived;
   std::vector<Job> jobs;
-  for (int i = 0; i < 4; ++i)
-    jobs.push_back({"sleep", [] {
-                      std::this_thread::sleep_for(std::chrono::milliseconds(300));
-                      return std::to_string(::getpid());
+  for (int i = 0; i < kJobs; ++i)
+    jobs.push_back({"rendezvous", [&arrived] {
+                      ++*arrived;
+                      const auto patience = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+                      while (*arrived < kJobs && std::chrono::steady_clock::now() < patience)
+                        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                      const int seen = *arrived;
+                      return (seen == kJobs ? "met"
+                                            : "alone: " + std::to_string(seen) + " of 4 had started") +
+                             std::string(" pid ") + std::to_string(::getpid());
                     }});
-  const auto out = run_isolated(jobs, 4, 10.0, {});
+  const auto out = run_isolated(jobs, kJobs, /*timeout=*/30.0, {});
+  ASSERT_EQ(out.size(), jobs.size());
   std::set<std::string> pids;
-  for (const auto& o : out) pids.insert(o.output);
+  for (const auto& o : out) {
+    ASSERT_EQ(o.status, S::ok) << o.reason;
+    EXPECT_THAT(o.output, ::testing::StartsWith("met")) << "the jobs did not run in parallel";
+    pids.insert(o.output.substr(o.output.find(" pid ")));
+  }
   EXPECT_EQ(pids.size(), 4u) << "each job runs in its own process";
 }
 
