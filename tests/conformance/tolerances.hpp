@@ -133,14 +133,15 @@ inline double joint_separation_tolerance() { return 5e-14 * tolerance_scale(); }
 //    implicit damping, damping frozen over RK4 stages) shrinks with dt.
 //    At dt = 1e-8 s measured 1.7e-8 (MuJoCo implicit and Euler,
 //    arm3_damped; linear in dt from 1e-4 to 1e-9) and ≤ 1.5e-15 undamped.
-//    float32 steps this short are refused by Bullet (float dt underflows),
-//    so bullet-f32 keeps dt = 1e-4 (measured 3.3e-7 unmatched, of which
-//    1.5e-7 is RK4's O(dt²) from rest: round-off dominates).
+//    bullet-f32 takes no step at all at dt = 1e-7 (the adapter reports 0
+//    internal steps), so float32 keeps dt = 1e-4 (measured 3.3e-7
+//    unmatched, of which 1.5e-7 is RK4's O(dt²) from rest: round-off
+//    dominates).
 //  - Maximal-coordinate engines enforce joints at velocity level, compared
 //    through qd1 / dt with qdd(q0) at dt = 1e-3 s. Bullet rigid bodies:
 //    measured 6.7e-4 (arm3), the same from dt = 1e-3 to 1e-7: the
 //    sequential-impulse solver's 10 default iterations do not converge
-//    (50 iterations with erp = 0 give 3e-12, 100 give 1e-15: not an adapter
+//    (50 iterations with erp = 0 give 3e-12, 100 give 2e-15: not an adapter
 //    error, see tests/engines/bullet/rigid_test.cpp). ODE: measured 2.7e-6
 //    (arm2), CFM's bias ~CFM/dt (it grows as dt shrinks, hence 1e-3). The
 //    class bound is set by Bullet and is too coarse to catch a 0.1% gravity
@@ -167,5 +168,38 @@ inline OneStepPlan one_step_plan(const EngineInfo& info) {
   }
   return {};
 }
+
+// --- What each bound catches. The smallest relative error, by decade, that
+// fails the check on arm3 when the engine's arm has g, link 2's mass or
+// link 3's width scaled by (1 + eps) and the analytic model keeps the
+// nominal arm (test_conformance_catches.cpp, ConformanceSensitivity, prints
+// these for every variant). n/a: the quantity cannot depend on it (M on g;
+// C and G on Izz). A width error eps moves Izz_3 by 0.014 eps.
+//
+//   check             class             bound   g       mass 2  width 3
+//   inverse dynamics  reduced float64   3e-13   1e-12   1e-12   1e-8
+//                     float32           1e-4    1e-4    1e-3    none
+//   forward dynamics  reduced float64   5e-13   1e-11   1e-12   1e-10
+//                     float32           3e-5    1e-3    1e-4    1e-2
+//   mass matrix       reduced float64   2e-13   n/a     1e-12   1e-9
+//                     float32           1e-4    n/a     1e-3    none
+//   bias              reduced float64   5e-13   1e-12   1e-12   n/a
+//                     float32           1e-4    1e-4    1e-4    n/a
+//   energy            reduced float64   5e-14   1e-13   1e-12   1e-9
+//                     float32           1e-5    1e-4    1e-4    1e-1
+//                     maximal           1e-13   1e-12   1e-12   1e-9
+//   one step          reduced, matched  2e-13   1e-12   1e-12   1e-10
+//                     reduced, other    5e-8    1e-7    1e-6    1e-5
+//                     float32           3e-5    1e-4    1e-4    1e-2
+//                     maximal           2e-3    1e-2    1e-2    none
+//
+// The energy check sees formula errors only: an engine computes T and U
+// from its own arm, so an error in what it integrates (the gravity handed
+// to the solver, say) passes it. For maximal coordinates the one-step bound
+// misses 0.1% of g on arm3 (on arm2, where g dominates qdd, 0.1% fails it);
+// tests/engines/ode and tests/engines/bullet/rigid_test.cpp catch 0.1% of g
+// with a 0.5 s trajectory against analytic:euler, and converged solver
+// settings (ODE cfm = erp = 0; Bullet 100 iterations, erp 0) make one step
+// exact to round-off.
 
 }  // namespace crossdyn::conformance
