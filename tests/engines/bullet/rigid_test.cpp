@@ -214,7 +214,8 @@ struct PathError {
   double energy = 0.0;  // max |E_nominal(q, qd) - E_nominal(q0, 0)| / energy_scale
 };
 
-PathError path_error(const Arm& arm, double dt, double duration) {
+// energy = false skips the energy (the finer-step runs only need joints).
+PathError path_error(const Arm& arm, double dt, double duration, bool energy = true) {
   const Arm nominal = arm3();
   const Lagrangian model(nominal);
   const Vector q0 = (Vector(3) << 0.3, -0.2, 0.1).finished(), zero = Vector::Zero(3);
@@ -229,6 +230,7 @@ PathError path_error(const Arm& arm, double dt, double duration) {
     rigid->step(zero);
     euler->step(zero);
     err.joints = std::max(err.joints, (rigid->q() - euler->q()).cwiseAbs().maxCoeff());
+    if (!energy) continue;
     err.energy = std::max(
         err.energy, std::abs(model.energy(rigid->q(), rigid->qd()).total() - e0) / nominal.energy_scale());
   }
@@ -264,8 +266,8 @@ TEST_F(BulletRigid, TrajectoryAndEnergyCatchATenthOfAPercentOfGravity) {
 TEST_F(BulletRigid, TrajectoryAtFinerStepCatchesATenthOfAPercentOfALinkMass) {
   Arm heavy = arm3();
   heavy.links[1].mass *= 1.001;
-  const double right = path_error(arm3(), 1e-5, 0.5).joints;
-  const double wrong = path_error(heavy, 1e-5, 0.5).joints;
+  const double right = path_error(arm3(), 1e-5, 0.5, false).joints;
+  const double wrong = path_error(heavy, 1e-5, 0.5, false).joints;
   std::printf(
       "bullet-rigid, 0.5 s at dt 1e-5 vs analytic:euler: max |dq| %.3g rad, link 2 mass +0.1%%: %.3g rad\n",
       right, wrong);

@@ -375,7 +375,8 @@ struct PathError {
   double energy = 0.0;  // max |E_nominal(q, qd) - E_nominal(q0, 0)| / energy_scale
 };
 
-PathError path_error(const std::string& id, const Arm& arm, double dt, double duration) {
+// energy = false skips the energy (the finer-step runs only need joints).
+PathError path_error(const std::string& id, const Arm& arm, double dt, double duration, bool energy = true) {
   const Arm nominal = arm3();
   const analytic::Lagrangian model(nominal);
   const Vector q0{{0.3, -0.2, 0.1}}, zero = Vector::Zero(3);
@@ -390,6 +391,7 @@ PathError path_error(const std::string& id, const Arm& arm, double dt, double du
     e->step(zero);
     ref->step(zero);
     err.joints = std::max(err.joints, (e->q() - ref->q()).cwiseAbs().maxCoeff());
+    if (!energy) continue;
     err.energy =
         std::max(err.energy, std::abs(model.energy(e->q(), e->qd()).total() - e0) / nominal.energy_scale());
   }
@@ -427,8 +429,8 @@ TEST(OdeFigures, TrajectoryAndEnergyCatchATenthOfAPercentOfGravity) {
 TEST(OdeFigures, TrajectoryAtFinerStepCatchesATenthOfAPercentOfALinkMass) {
   Arm heavy = arm3();
   heavy.links[1].mass *= 1.001;
-  const double right = path_error("ode:step", arm3(), 1e-5, 0.5).joints;
-  const double wrong = path_error("ode:step", heavy, 1e-5, 0.5).joints;
+  const double right = path_error("ode:step", arm3(), 1e-5, 0.5, false).joints;
+  const double wrong = path_error("ode:step", heavy, 1e-5, 0.5, false).joints;
   std::printf(
       "ode:step, 0.5 s at dt 1e-5 vs analytic:euler: max |dq| %.3g rad, link 2 mass +0.1%%: %.3g rad\n",
       right, wrong);
