@@ -60,6 +60,9 @@ add_executable(harness_tests
   harness/test_suite_file.cpp
   harness/test_metrics.cpp
   harness/test_metrics_by_hand.cpp
+  harness/test_scenario_units.cpp
+  harness/test_several_models.cpp
+  harness/test_results_document.cpp
   harness/test_validate_cli.cpp)
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(harness_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}

@@ -6,15 +6,26 @@
 namespace crossdyn::harness {
 namespace {
 
-// Until the spatial analytic model lands: planar arms only.
-void require_planar_model(const analytic::Lagrangian& model) {
-  require_planar(model.arm(), "crossdyn's harness kinematics (planar analytic model)");
+// Until the analytic model is spatial: planar arms only.
+void require_planar_model(const Arm& arm) {
+  for (int i = 0; i < arm.dof(); ++i)
+    if (!arm.links[i].axis_is_z())
+      throw EngineError(
+          "crossdyn's analytic reference covers planar arms only in this build (every joint about "
+          "+z); joint " +
+          std::to_string(i + 1) + " of '" + arm.name +
+          "' turns about another axis: no reference, so nothing is checked");
 }
 
 }  // namespace
 
+analytic::Lagrangian analytic_model(const Arm& arm) {
+  require_planar_model(arm);
+  return analytic::Lagrangian(arm);
+}
+
 Eigen::Vector3d tip_position(const analytic::Lagrangian& model, const Eigen::VectorXd& q) {
-  require_planar_model(model);
+  require_planar_model(model.arm());
   // p_{N+1} = Σ_i a_i (cos φ_i, sin φ_i, 0), φ_i = q_1 + … + q_i.
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   double phi = 0.0;
@@ -26,7 +37,7 @@ Eigen::Vector3d tip_position(const analytic::Lagrangian& model, const Eigen::Vec
 }
 
 Eigen::MatrixXd tip_jacobian(const analytic::Lagrangian& model, const Eigen::VectorXd& q) {
-  require_planar_model(model);
+  require_planar_model(model.arm());
   const int n = model.dof();
   // z_j = +z, so z_j × (p_{N+1} − p_j) = (−d_y, d_x, 0) with
   // d = p_{N+1} − p_j = Σ_{i ≥ j} a_i (cos φ_i, sin φ_i).
@@ -46,7 +57,7 @@ Eigen::MatrixXd tip_jacobian(const analytic::Lagrangian& model, const Eigen::Vec
 
 double angular_momentum(const analytic::Lagrangian& model, const Eigen::VectorXd& q,
                         const Eigen::VectorXd& qd) {
-  require_planar_model(model);
+  require_planar_model(model.arm());
   // z_1 = +z: Σ m_i (p_ci × v_ci)_z + Izz_i φ̇_i.
   const Arm& arm = model.arm();
   double h = 0.0, omega = 0.0;

@@ -4,10 +4,12 @@
 // docs/conventions.md, "Spatial arms": world frame, the tip is p_{N+1}, the
 // Jacobian is 6 x N with linear rows first.
 //
-// These still use the planar analytic API (every axis +z) and refuse a
-// spatial arm with Unsupported, never a wrong number; they switch to the
-// spatial analytic model (3-D positions, 6 x N Jacobian, momentum about z_1)
-// when it lands, and nothing else in the harness changes.
+// The analytic model in this build is planar (every axis +z): the harness
+// builds it through analytic_model(), which refuses a spatial arm with an
+// EngineError (a failure of crossdyn's reference, never a wrong number and
+// never a skip charged to the engine). When the analytic model is spatial
+// (3-D positions, 6 x N tip Jacobian, momentum about z_1), that check and
+// the bodies of the functions below change, and nothing else in the harness.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,6 +19,10 @@
 #include "harness/trajectory.hpp"
 
 namespace crossdyn::harness {
+
+// The analytic model of `arm`, for the harness's references and metrics.
+// Throws EngineError for an arm the analytic model does not cover yet.
+analytic::Lagrangian analytic_model(const Arm& arm);
 
 // Tip position p_{N+1}(q) [m], world frame.
 Eigen::Vector3d tip_position(const analytic::Lagrangian& model, const Eigen::VectorXd& q);

@@ -41,7 +41,7 @@ Reference compute_reference(const TrajectorySpec& spec) {
   r.trajectory = run_trajectory(*reference_engine(spec, kReferenceTolerance, 1), spec);
   const Trajectory tight = run_trajectory(*reference_engine(spec, kReferenceCheckTolerance, 2), spec);
   r.self_error = max_of(angle_errors(r.trajectory, tight));
-  r.self_tip_error = max_of(tip_distances(analytic::Lagrangian(spec.arm), r.trajectory, tight));
+  r.self_tip_error = max_of(tip_distances(analytic_model(spec.arm), r.trajectory, tight));
   return r;
 }
 

@@ -14,6 +14,7 @@
 #include "engine/registry.hpp"
 #include "harness/jobs.hpp"
 #include "results/document.hpp"
+#include "results/junit.hpp"
 
 namespace crossdyn::harness {
 namespace {
@@ -287,14 +288,18 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
              }});
       }
   const std::vector<JobOutcome> ref_out = run_isolated(ref_jobs, jobs, suite.timeout, progress("references"));
-  std::map<std::pair<std::string, std::string>, ReferenceSet> refs;  // (scenario, model) -> references
+  // A reference that cannot be computed (the analytic model does not cover
+  // the arm, say) fails every run of that scenario on that model, with the
+  // reason; the other scenarios and models still run.
+  std::map<std::pair<std::string, std::string>, ReferenceSet> refs;         // (scenario, model) -> references
+  std::map<std::pair<std::string, std::string>, std::string> no_reference;  // (scenario, model) -> why
   for (std::size_t i = 0; i < needed.size(); ++i) {
+    const std::pair<std::string, std::string> key{needed[i].s->name, needed[i].m->name};
     if (ref_out[i].status != JobOutcome::Status::ok)
-      throw EngineError("the reference for scenario " + needed[i].s->name +
-                        (several_models ? " on model " + needed[i].m->name : "") +
-                        " failed: " + ref_out[i].reason);
-    refs[{needed[i].s->name, needed[i].m->name}].by_dt[needed[i].dt] =
-        reference_from_json(Json::parse(ref_out[i].output));
+      no_reference.emplace(key, "no reference at dt " + results::short_number(needed[i].dt) + " s (" +
+                                    to_string(ref_out[i].status) + "): " + ref_out[i].reason);
+    else
+      refs[key].by_dt[needed[i].dt] = reference_from_json(Json::parse(ref_out[i].output));
   }
   static const ReferenceSet kNoReferences;
   auto references_of = [&refs](const std::string& s, const std::string& m) -> const ReferenceSet& {
@@ -318,7 +323,7 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
           continue;
         const SuiteModel& m = suite.model(model);
         slots.push_back({&s, &m, &e});
-        if (starts.at({e.label, model}).status != "ok") continue;
+        if (starts.at({e.label, model}).status != "ok" || no_reference.count({s.name, model})) continue;
         const ReferenceSet& r = references_of(s.name, model);
         run_jobs.push_back(
             {e.label + " " + s.name + (several_models ? " on " + model : ""), [&s, &m, &e, &r, &factory] {
@@ -358,9 +363,13 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
         if (slot.s != &s || slot.m != &m) continue;
         Json run{{"engine", slot.e->label}};
         const Start& st = starts.at({slot.e->label, model});
+        const auto missing_ref = no_reference.find({s.name, model});
         if (st.status != "ok") {
           run["status"] = st.run_status;
           run["reason"] = st.reason;
+        } else if (missing_ref != no_reference.end()) {
+          run["status"] = "error";
+          run["reason"] = missing_ref->second;
         } else {
           const JobOutcome& o = outcomes[next++];
           run["status"] = to_string(o.status);

@@ -20,7 +20,7 @@ long TrajectorySpec::stride() const { return std::max(1L, std::lround(sample_int
 
 Trajectory run_trajectory(Engine& engine, const TrajectorySpec& spec) {
   const int n = spec.arm.dof();
-  const analytic::Lagrangian model(spec.arm);
+  const analytic::Lagrangian model = analytic_model(spec.arm);
   const bool engine_energy = engine.capabilities().energy.offered();
   const bool separation = engine.capabilities().joint_separation.offered();
   Trajectory out;

@@ -29,8 +29,16 @@ double TrajectorySetup::energy_scale(const SuiteModel& m) const {
   if (scale > 0.0) return scale;
   // No gravity: the initial kinetic energy is the natural scale (the
   // reference's, which starts from the same state through the same model).
-  const double t0 = analytic::Lagrangian(s.arm).energy(s.q0, s.qd0).kinetic;
+  const double t0 = analytic_model(s.arm).energy(s.q0, s.qd0).kinetic;
   return t0 > 0.0 ? t0 : s.arm.energy_scale_or_kinetic();
+}
+
+std::string TrajectorySetup::energy_scale_text(const SuiteModel& m) const {
+  try {
+    return caption_number(energy_scale(m)) + " J";
+  } catch (const EngineError&) {  // no analytic model of this arm: its runs say why
+    return "not known";
+  }
 }
 
 Json TrajectorySetup::params(const SuiteModel& m, const std::string& step_key, const Json& step) const {
@@ -106,7 +114,7 @@ std::vector<MetricInfo> trajectory_metric_info(const std::vector<MetricInfo>& ex
 void trajectory_metrics(const TrajectorySetup& setup, const SuiteModel& m, const TrajectorySpec& spec,
                         const Trajectory& run, const Reference& ref, Json& metrics, Json& series) {
   const std::vector<double> err = angle_errors(run, ref.trajectory);
-  const std::vector<double> tip = tip_distances(analytic::Lagrangian(spec.arm), run, ref.trajectory);
+  const std::vector<double> tip = tip_distances(analytic_model(spec.arm), run, ref.trajectory);
   const double scale = setup.energy_scale(m);
   std::vector<double> drift(run.t.size());
   const double e0 = run.kinetic[0] + run.potential[0];
@@ -149,9 +157,9 @@ Json TrajectoryScenario::run(const RunContext& ctx) const {
 
 Json TrajectoryScenario::figures(const SuiteModel& m) const {
   Json f = Json::array();
-  const std::string scale = "energy scale = " + caption_number(setup_->energy_scale(m)) +
-                            (setup_->zero_gravity ? " J (the initial kinetic energy: this run has no gravity)"
-                                                  : " J (the arm's potential energy pointing straight up)");
+  const std::string scale = "energy scale = " + setup_->energy_scale_text(m) +
+                            (setup_->zero_gravity ? " (the initial kinetic energy: this run has no gravity)"
+                                                  : " (the arm's potential energy pointing straight up)");
   Json drift = curves_figure("energy_drift", "relative energy drift", "t", "energy_drift", "time t (s)",
                              "|E(t) − E(0)| / energy scale (1)",
                              "Energy drift against time, one curve per engine/variant; " + scale + ".");

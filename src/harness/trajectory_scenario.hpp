@@ -50,6 +50,9 @@ struct TrajectorySetup {
   // S [J]: the arm's energy_scale(); without gravity, the initial kinetic
   // energy; failing both, Arm::energy_scale_or_kinetic().
   double energy_scale(const SuiteModel& m) const;
+  // The same for a caption ("51 J"), "not known" where there is no
+  // analytic model of the arm.
+  std::string energy_scale_text(const SuiteModel& m) const;
   // q0, qd0, `step_key`: step, duration, sample_interval,
   // divergence_threshold, torques (results.json "params").
   Json params(const SuiteModel& m, const std::string& step_key, const Json& step) const;

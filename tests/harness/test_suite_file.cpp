@@ -8,6 +8,7 @@
 
 #include "crossdyn/engine.hpp"
 #include "harness/suite.hpp"
+#include "harness/trajectory_scenario.hpp"
 
 namespace crossdyn::harness {
 namespace {
@@ -121,6 +122,96 @@ TEST_F(SuiteFile, OptionalEngines) {
               HasSubstr("s.yaml:4: engines[0].optional: must be true or false"));
 }
 TEST_F(SuiteFile, UnreadableFile) { EXPECT_THROW(load_suite("/nonexistent/suite.yaml"), InputError); }
+
+// ---- several models -------------------------------------------------------
+
+// A suite over arm3 and arm2 (3 and 2 joints), the models relative to the suite.
+class TwoModels : public SuiteFile {
+ protected:
+  const std::string models = "models: [" + std::string(CROSSDYN_SOURCE_DIR) + "/models/arm3.yaml, " +
+                             std::string(CROSSDYN_SOURCE_DIR) + "/models/arm2.yaml]\n";
+  std::string with(const std::string& scenario) {
+    return "name: t\n" + models + "engines: [analytic:rk4]\nscenarios:\n" + scenario;
+  }
+  std::string write_raw(const std::string& text) {
+    const fs::path p = dir / "s.yaml";
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string error_of_raw(const std::string& text) {
+    try {
+      load_suite(write_raw(text));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+};
+
+TEST_F(TwoModels, LoadsEveryModelAndPerModelVectors) {
+  const Suite s =
+      load_suite(write_raw(with("  - {type: free_swing, q0: {arm3: [0.1, 0.2, 0.3], arm2: [0.4, 0.5]}}\n"
+                                "  - {type: driven, models: [arm2], q0: [0, 0], torque_amplitude: [1, 2], "
+                                "torque_frequency: [1, 1]}\n")));
+  ASSERT_EQ(s.models.size(), 2u);
+  EXPECT_EQ(s.models[0].name, "arm3");
+  EXPECT_EQ(s.models[1].name, "arm2");
+  EXPECT_EQ(s.models[1].arm.dof(), 2);
+  EXPECT_EQ(s.scenarios[0].models, (std::vector<std::string>{"arm3", "arm2"}));
+  EXPECT_EQ(s.scenarios[1].models, (std::vector<std::string>{"arm2"}));
+  EXPECT_EQ(s.scenarios[0].scenario->params(s.models[1])["q0"], Json({0.4, 0.5}));
+  EXPECT_EQ(s.scenarios[0].scenario->params(s.models[0])["q0"], Json({0.1, 0.2, 0.3}));
+}
+
+TEST_F(TwoModels, BadModelsEntryNamesItsLine) {
+  const std::string bad = "name: t\nmodels:\n  - " + std::string(CROSSDYN_SOURCE_DIR) +
+                          "/models/arm3.yaml\n  - nope/missing.yaml\nengines: [analytic:rk4]\n"
+                          "scenarios:\n  - {type: inverse_dynamics}\n";
+  EXPECT_THAT(error_of_raw(bad), HasSubstr("s.yaml:4: models[1]: "));
+  EXPECT_THAT(error_of_raw(bad), HasSubstr("nope/missing.yaml: cannot open model file"));
+  const std::string mapping = "name: t\nmodels:\n  - " + std::string(CROSSDYN_SOURCE_DIR) +
+                              "/models/arm3.yaml\n  - {file: arm2.yaml}\nengines: [analytic:rk4]\n"
+                              "scenarios:\n  - {type: inverse_dynamics}\n";
+  EXPECT_THAT(error_of_raw(mapping), HasSubstr("s.yaml:4: models[1]: must be a non-empty string"));
+}
+
+TEST_F(TwoModels, ModelAndModelsTogetherOrTwiceTheSameName) {
+  EXPECT_THAT(error_of_raw("model: a.yaml\n" + with("  - {type: inverse_dynamics}\n")),
+              HasSubstr("s.yaml:3: models: give either model: or models:, not both"));
+  const std::string twice = "models: [" + std::string(CROSSDYN_SOURCE_DIR) + "/models/arm2.yaml, " +
+                            std::string(CROSSDYN_SOURCE_DIR) + "/models/arm2.yaml]\n";
+  EXPECT_THAT(
+      error_of_raw("name: t\n" + twice + "engines: [analytic:rk4]\nscenarios: [{type: inverse_dynamics}]\n"),
+      HasSubstr("s.yaml:2: models[1]: model name 'arm2' is already"));
+}
+
+TEST_F(TwoModels, AListMustFitEveryModel) {
+  EXPECT_THAT(
+      error_of_raw(with("  - {name: swing, type: free_swing, q0: [0.1, 0.2, 0.3]}\n")),
+      HasSubstr("s.yaml:5: scenarios.swing.q0: 3 values, model arm2 has 2 joints (a list must fit every "
+                "model; give a mapping keyed by model name)"));
+  EXPECT_THAT(error_of_raw(with("  - {name: swing, type: free_swing, q0: {arm3: [0.1, 0.2, 0.3]}}\n")),
+              HasSubstr("s.yaml:5: scenarios.swing.q0: no value for model arm2"));
+  EXPECT_THAT(error_of_raw(with(
+                  "  - {name: swing, type: free_swing, q0: {arm3: [1, 2, 3], arm2: [1, 2], arm9: [1]}}\n")),
+              HasSubstr("s.yaml:5: scenarios.swing.q0.arm9: not a model of this scenario (arm3, arm2)"));
+  EXPECT_THAT(
+      error_of_raw(with("  - {name: swing, type: free_swing, q0: {arm3: [1, 2, 3], arm2: [1, 2, 3]}}\n")),
+      HasSubstr("s.yaml:5: scenarios.swing.q0.arm2: 3 values, the arm has 2 joints"));
+  EXPECT_THAT(
+      error_of_raw(with("  - {name: swing, type: free_swing, models: [arm4], q0: [1, 2]}\n")),
+      HasSubstr("s.yaml:5: scenarios.swing.models: 'arm4' is not one of the suite's models (arm3, arm2)"));
+}
+
+// Keys belong to a unit: a key another type reads is unknown here, and a
+// sweep's base must be a trajectory type.
+TEST_F(SuiteFile, KeysOfAnotherTypeAreUnknown) {
+  EXPECT_THAT(error_of(good_with("    dt: 1.0e-3", "    dt: 1.0e-3\n    torque_amplitude: [1, 2, 3]")),
+              HasSubstr("s.yaml:11: scenarios[0].torque_amplitude: unknown key"));
+  EXPECT_THAT(error_of(good_with("type: free_swing", "type: timestep_sweep\n    base: inverse_dynamics")),
+              HasSubstr("scenarios.swing.base: must be a trajectory scenario (free_swing, driven, "
+                        "zero_gravity_spin)"));
+}
 
 }  // namespace
 }  // namespace crossdyn::harness

@@ -204,7 +204,8 @@ TEST(ReportInput, InvalidResultsExit2NamingTheFile) {
   const std::pair<const char*, const char*> cases[] = {
       {"notjson.json", "{ this is not json"},
       {"wrongformat.json", R"({"format": "something/2"})"},
-      {"noscenarios.json", R"({"format": "crossdyn-results/1"})"}};
+      {"oldformat.json", R"({"format": "crossdyn-results/1"})"},
+      {"noscenarios.json", R"({"format": "crossdyn-results/2"})"}};
   for (const auto& [name, text] : cases) {
     const std::string path = (dir / name).string();
     std::ofstream(path) << text;
@@ -213,6 +214,9 @@ TEST(ReportInput, InvalidResultsExit2NamingTheFile) {
     EXPECT_NE(r.err.find(path), std::string::npos) << name << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one message: " << r.err;
     EXPECT_FALSE(fs::exists(dir / "out" / "index.html")) << name;
+    if (std::string(name) == "oldformat.json") {
+      EXPECT_NE(r.err.find("run the suite again"), std::string::npos) << r.err;
+    }
   }
   fs::remove_all(dir);
 }

@@ -59,7 +59,7 @@ class IntegratorMatched final : public Scenario {
     Json de = curves_figure("energy_difference", "energy against the matched twin", "t", "energy_difference",
                             "time t (s)", "|E(t) − E_twin(t)| / energy scale (1)",
                             "Energy difference to the matched analytic twin; energy scale = " +
-                                caption_number(setup_->energy_scale(m)) + " J.");
+                                setup_->energy_scale_text(m) + ".");
     de["abs_y"] = true;
     return Json::array({err, de});
   }

@@ -4,6 +4,7 @@
 // terms"). Terms the engine does not offer are unsupported, with its reason.
 #include "analytic/lagrangian.hpp"
 #include "harness/figure_spec.hpp"
+#include "harness/kinematics.hpp"
 #include "harness/metrics.hpp"
 #include "harness/random_states.hpp"
 #include "harness/scenario.hpp"
@@ -38,7 +39,7 @@ class InverseDynamics final : public Scenario {
     const int n = arm.dof();
     auto engine = ctx.make(arm, 1e-3);
     const Capabilities caps = engine->capabilities();
-    const analytic::Lagrangian model(arm);
+    const analytic::Lagrangian model = analytic_model(arm);
     RandomStates draw(seed_, n);
     ErrorStats tau, mass, bias, gravity, coriolis;
     Json columns{{"state", Json::array()}};
