@@ -9,6 +9,7 @@
 
 #define CROSSDYN_SCENARIO_TYPES(X) \
   X(inverse_dynamics)              \
+  X(kinematics)                    \
   X(free_swing)                    \
   X(driven)                        \
   X(zero_gravity_spin)             \
