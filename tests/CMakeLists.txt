@@ -61,6 +61,8 @@ add_executable(harness_tests
   harness/test_metrics.cpp
   harness/test_metrics_by_hand.cpp
   harness/test_scenario_units.cpp
+  harness/test_kinematics_scenario.cpp
+  harness/test_tip_metric.cpp
   harness/test_several_models.cpp
   harness/test_results_document.cpp
   harness/test_validate_cli.cpp)
