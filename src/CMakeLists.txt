@@ -60,6 +60,12 @@ target_link_libraries(crossdyn_core PUBLIC crossdyn_model crossdyn_analytic nloh
                                            ${CMAKE_DL_LIBS}
                                     PRIVATE yaml-cpp Boost::headers crossdyn_warnings)
 
+# conformance/: the conformance suite as data (checks, tolerance policy by
+# engine class), run by tests/conformance and by `crossdyn conformance`.
+add_library(crossdyn_conformance STATIC conformance/suite.cpp)
+target_include_directories(crossdyn_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crossdyn_conformance PUBLIC crossdyn_analytic PRIVATE crossdyn_warnings)
+
 # report/: tables and plots from a results document (gnuplot draws the plots
 # at run time). Knows the results format only, never an engine or the harness.
 add_library(crossdyn_report STATIC
@@ -82,6 +88,13 @@ add_executable(crossdyn
   cli/commands_dynamics.cpp
   cli/commands_info.cpp
   cli/commands_validate.cpp
+  cli/commands_conformance.cpp
   cli/commands_report.cpp)
-target_link_libraries(crossdyn PRIVATE crossdyn_core crossdyn_report CLI11::CLI11 nlohmann_json::nlohmann_json
+# `crossdyn conformance` finds the installed models relative to bin/, else the source tree's.
+file(RELATIVE_PATH CROSSDYN_DATA_DIR_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/crossdyn)
+set_property(SOURCE cli/commands_conformance.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             CROSSDYN_DATA_DIR_FROM_BIN="${CROSSDYN_DATA_DIR_FROM_BIN}"
+             CROSSDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(crossdyn PRIVATE crossdyn_core crossdyn_report crossdyn_conformance CLI11::CLI11 nlohmann_json::nlohmann_json
                                        crossdyn_warnings)

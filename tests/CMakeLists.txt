@@ -38,7 +38,8 @@ add_executable(conformance_tests
   conformance/test_conformance_catches.cpp)
 target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(conformance_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE})
-target_link_libraries(conformance_tests PRIVATE crossdyn_core GTest::gtest_main crossdyn_warnings)
+target_link_libraries(conformance_tests PRIVATE crossdyn_core crossdyn_conformance GTest::gtest_main
+                                                crossdyn_warnings)
 # Plugins are loaded at run time: build them first.
 foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(conformance_tests crossdyn-${adapter})
@@ -74,3 +75,10 @@ gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Reports: links exist, HTML self-contained, plots labelled (tests/report/).
 add_subdirectory(report)
+
+# The SDK: install, relocate, build the out-of-tree example adapter against
+# the installed package, run its conformance and a suite (tests/sdk/).
+add_test(NAME Sdk.OutOfTreeAdapter
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/sdk-test)
+set_tests_properties(Sdk.OutOfTreeAdapter PROPERTIES TIMEOUT 600)

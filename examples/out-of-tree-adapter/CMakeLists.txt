@@ -24,8 +24,10 @@ enable_testing()
 add_test(NAME conformance
          COMMAND crossdyn::crossdyn conformance --plugin $<TARGET_FILE:crossdyn-toychain>
                  --junit ${CMAKE_CURRENT_BINARY_DIR}/conformance.xml)
-# A deliberately wrong inertia (link inertias 1% too large) must fail it.
+# A deliberately wrong inertia (link inertias 1% too large) must fail it:
+# exit status 1, and the inverse-dynamics check named with its residual.
 add_test(NAME conformance_catches_wrong_inertia
-         COMMAND crossdyn::crossdyn conformance --plugin $<TARGET_FILE:crossdyn-toychain>
-                 --option inertia_scale=1.01)
-set_tests_properties(conformance_catches_wrong_inertia PROPERTIES WILL_FAIL TRUE)
+         COMMAND sh -c "\"$0\" conformance --plugin \"$1\" --option inertia_scale=1.01 > wrong.txt; \
+                        status=$?; cat wrong.txt; test $status -eq 1 && \
+                        grep -Eq 'inverse_dynamics +[0-9.e+-]+ +3.00e-13 +FAIL' wrong.txt"
+                 $<TARGET_FILE:crossdyn::crossdyn> $<TARGET_FILE:crossdyn-toychain>)

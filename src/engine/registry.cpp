@@ -59,24 +59,30 @@ void Registry::scan(const std::string& dir) {
   for (const auto& f : files) load_plugin(f);
 }
 
-void Registry::load_plugin(const std::string& path) {
+const Plugin* open_plugin(const std::string& path) {
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) {
-    problems_.push_back(path + ": cannot load: " + dlerror());
-    return;
-  }
+  if (!handle) throw InputError(path + ": cannot load: " + dlerror());
   auto factory = reinterpret_cast<crossdyn_plugin_fn>(dlsym(handle, CROSSDYN_PLUGIN_SYMBOL));
   if (!factory) {
-    problems_.push_back(path + ": no " CROSSDYN_PLUGIN_SYMBOL " symbol");
     dlclose(handle);
-    return;
+    throw InputError(path + ": no " CROSSDYN_PLUGIN_SYMBOL " symbol (not a crossdyn plugin)");
   }
   int abi = -1;
   const Plugin* plugin = factory(&abi);
-  if (abi != kPluginAbiVersion || !plugin) {
-    problems_.push_back(path + ": plugin ABI " + std::to_string(abi) + ", crossdyn expects " +
-                        std::to_string(kPluginAbiVersion) + " (rebuild it against this crossdyn)");
-    return;  // not closed: its static plugin object may already be alive
+  // Not closed on a mismatch: its static plugin object may already be alive.
+  if (abi != kPluginAbiVersion || !plugin)
+    throw InputError(path + ": plugin ABI " + std::to_string(abi) + ", crossdyn expects " +
+                     std::to_string(kPluginAbiVersion) + " (rebuild it against this crossdyn)");
+  return plugin;
+}
+
+void Registry::load_plugin(const std::string& path) {
+  const Plugin* plugin = nullptr;
+  try {
+    plugin = open_plugin(path);
+  } catch (const InputError& e) {
+    problems_.push_back(e.what());
+    return;
   }
   for (const EngineEntry& e : plugin->engines()) {
     if (const LoadedEngine* other = find(e.name)) {

@@ -23,6 +23,11 @@ struct EngineId {
   std::string str() const { return variant.empty() ? name : name + ":" + variant; }
 };
 
+// Opens one plugin file: dlopen(RTLD_NOW | RTLD_LOCAL), the factory symbol,
+// the ABI check. Throws InputError with a one-line reason ("cannot load",
+// "no crossdyn_plugin_v1 symbol", "plugin ABI N, crossdyn expects M").
+const Plugin* open_plugin(const std::string& path);
+
 struct LoadedEngine {
   EngineEntry entry;
   std::string plugin_path;

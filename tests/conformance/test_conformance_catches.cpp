@@ -11,6 +11,7 @@
 
 #include "analytic/lagrangian.hpp"
 #include "conformance/checks.hpp"
+#include "conformance/suite.hpp"
 #include "conformance/tolerances.hpp"
 #include "engine/registry.hpp"
 #include "model/model_file.hpp"
@@ -62,27 +63,16 @@ struct Outcome {
 };
 using Outcomes = std::map<std::string, Outcome>;
 
-Outcomes run_checks(const std::string& id, const Arm& arm, const analytic::Lagrangian& nominal) {
-  auto engine = make(id, arm, 1e-3);
-  const EngineInfo info = engine->info();
-  const Capabilities caps = engine->capabilities();
+// The suite's own checks (src/conformance/suite), so these figures are
+// those of `crossdyn conformance` and of ctest's conformance suite.
+Outcomes run_checks(const std::string& id, const Arm& arm, const Arm& nominal) {
+  const Subject subject{id, [&](double dt) { return make(id, arm, dt); }};
   Outcomes out;
-  if (caps.inverse_dynamics.offered())
-    out["inverse_dynamics"] = {inverse_dynamics_residual(*engine, nominal).worst,
-                               dynamics_tolerance(Quantity::inverse_dynamics, info)};
-  if (caps.forward_dynamics.offered())
-    out["forward_dynamics"] = {forward_dynamics_residual(*engine, nominal).worst,
-                               dynamics_tolerance(Quantity::forward_dynamics, info)};
-  if (caps.mass_matrix.offered())
-    out["mass_matrix"] = {mass_matrix_residual(*engine, nominal).worst,
-                          dynamics_tolerance(Quantity::mass_matrix, info)};
-  if (caps.bias.offered())
-    out["bias"] = {bias_residual(*engine, nominal).worst, dynamics_tolerance(Quantity::bias, info)};
-  if (caps.energy.offered())
-    out["energy"] = {energy_residual(*engine, nominal).worst, energy_tolerance(info)};
-  const OneStepPlan plan = one_step_plan(info);
-  out["one_step"] = {one_step_residual([&](double dt) { return make(id, arm, dt); }, nominal, plan).worst,
-                     plan.tolerance};
+  for (const char* check :
+       {"inverse_dynamics", "forward_dynamics", "mass_matrix", "bias", "energy", "one_step"}) {
+    const CheckResult r = run_check(check, subject, nominal);
+    if (r.status != "skip") out[check] = {r.residual, r.bound};
+  }
   return out;
 }
 
@@ -99,8 +89,7 @@ TEST_P(ConformanceCatches, AWrongInertiaFailsTheSuite) {
   const Arm right = model("arm3");
   Arm wrong = right;
   wrong.links[2].width *= 3.0;
-  const analytic::Lagrangian reference(right);
-  const Outcomes out = run_checks(GetParam(), wrong, reference);
+  const Outcomes out = run_checks(GetParam(), wrong, right);
   const EngineClass c = engine_class(make(GetParam(), right, 1e-3)->info());
   for (const auto& [check, o] : out) {
     if (check == "bias") continue;
@@ -155,14 +144,13 @@ using Smallest = std::map<std::string, std::optional<double>>;
 
 Smallest smallest_caught(const std::string& id, const Perturbation& p) {
   const Arm nominal = model("arm3");
-  const analytic::Lagrangian reference(nominal);
   Smallest smallest;
   for (int decade = 14; decade >= 1; --decade) {
     const double eps = std::pow(10.0, -decade);
     Arm wrong = nominal;
     p.apply(wrong, eps);
     bool all_caught = true;
-    for (const auto& [check, o] : run_checks(id, wrong, reference)) {
+    for (const auto& [check, o] : run_checks(id, wrong, nominal)) {
       if (independent(p.name, check)) continue;
       auto& s = smallest[check];
       if (!s && o.caught()) s = eps;
@@ -179,7 +167,7 @@ TEST_P(ConformanceSensitivity, SmallestErrorEachCheckCatches) {
   const std::string id = GetParam();
   const EngineInfo info = make(id, model("arm3"), 1e-3)->info();
   const EngineClass c = engine_class(info);
-  const Outcomes nominal = run_checks(id, model("arm3"), analytic::Lagrangian(model("arm3")));
+  const Outcomes nominal = run_checks(id, model("arm3"), model("arm3"));
   std::map<std::string, Smallest> found;
   for (const Perturbation& p : perturbations()) {
     found[p.name] = smallest_caught(id, p);
