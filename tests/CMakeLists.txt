@@ -15,7 +15,8 @@ add_executable(foundation_tests
   analytic/test_lagrangian_properties.cpp
   analytic/test_closed_form.cpp
   analytic/test_sympy_reference.cpp
-  analytic/test_spatial_newton_euler.cpp
+  analytic/test_spatial_contract.cpp
+  analytic/test_analytic_engine.cpp
   analytic/test_integrators.cpp
   model/test_model_file.cpp
   model/test_model_axis.cpp

@@ -6,8 +6,12 @@
 //   euler     Lagrangian, semi-implicit Euler (MuJoCo's and Bullet's scheme)
 //   rk4       Lagrangian, classic RK4 (MuJoCo's and Bullet's RK4)
 //   rnea      recursive Newton–Euler, adaptive RKF78
-//   closed    the handout's closed form, corrected (2 and 3 links)
-//   handout   the handout's 2-link equations as printed, mistakes kept
+//   closed    the handout's closed form, corrected (2 and 3 links, planar only)
+//   handout   the handout's 2-link equations as printed, mistakes kept (planar only)
+//
+// Every variant takes planar and spatial arms (any joint axes) except closed
+// and handout, which refuse a spatial arm as Unsupported. Tip position and
+// Jacobian come from the Lagrangian's forward kinematics for every variant.
 //
 // Options: integrator=euler|rk4|rkf78 (overrides the variant's),
 //          abs_tol, rel_tol (RKF78 error control, default 1e-13 each),
@@ -41,7 +45,6 @@ class AnalyticEngine final : public Engine {
  public:
   AnalyticEngine(const Arm& arm, const EngineConfig& config)
       : Engine(arm, config), model_(arm), variant_(config.variant) {
-    require_planar(arm, "analytic");
     OptionReader options("analytic", config.options);
     Integrator default_integrator = Integrator::rkf78;
     if (variant_ == "euler") default_integrator = Integrator::euler;
@@ -66,6 +69,10 @@ class AnalyticEngine final : public Engine {
     substeps_ = options.integer("substeps", 1);
     if (substeps_ < 1) throw InputError("analytic: substeps must be >= 1");
     options.finish();
+    // The handout's formulas hold only in the plane; the Lagrangian and
+    // Newton-Euler formulations take any joint axes.
+    if (formulation_ == Formulation::closed || formulation_ == Formulation::handout)
+      require_planar(arm, "analytic:" + variant_ + " (the handout's planar equations)");
     if (formulation_ == Formulation::closed && arm.dof() != 2 && arm.dof() != 3)
       throw InputError("analytic:closed covers 2 and 3 links; the arm has " + std::to_string(arm.dof()));
     if (formulation_ == Formulation::handout && arm.dof() != 2)
@@ -123,7 +130,7 @@ class AnalyticEngine final : public Engine {
       c.bias = {Support::derived, "Newton-Euler pass with qdd = 0, damping removed"};
     }
     c.joint_separation = {Support::none, "reduced coordinates: joints cannot separate"};
-    c.tip_position = c.tip_jacobian = {Support::none, "not built yet for ABI 3 in this adapter"};
+    c.tip_position = c.tip_jacobian = native;  // the Lagrangian's forward kinematics, every formulation
     return c;
   }
 
@@ -186,6 +193,8 @@ class AnalyticEngine final : public Engine {
   Energy do_energy() override {
     return formulation_ == Formulation::rnea ? analytic::link_energy(arm(), q_, qd_) : model_.energy(q_, qd_);
   }
+  Eigen::Vector3d do_tip_position(const Vector& q) override { return model_.tip_position(q); }
+  Matrix do_tip_jacobian(const Vector& q) override { return model_.tip_jacobian(q); }
 
  private:
   static std::string format(double x) {

@@ -90,6 +90,7 @@ EquationsOfMotion three_link(const Arm& arm, const Eigen::VectorXd& q, const Eig
 }  // namespace
 
 EquationsOfMotion closed_form(const Arm& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  require_planar(arm, "the handout's closed form");
   if (arm.dof() == 2) return two_link(arm, q, qd);
   if (arm.dof() == 3) return three_link(arm, q, qd);
   throw InputError("closed-form equations exist for 2 and 3 links only; the arm has " +
@@ -97,6 +98,7 @@ EquationsOfMotion closed_form(const Arm& arm, const Eigen::VectorXd& q, const Ei
 }
 
 EquationsOfMotion handout_printed(const Arm& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  require_planar(arm, "the handout's printed equations");
   if (arm.dof() != 2)
     throw InputError("the handout's printed equations are for 2 links; the arm has " +
                      std::to_string(arm.dof()));

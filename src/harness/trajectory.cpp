@@ -32,15 +32,9 @@ TrajectorySpec trajectory_spec(const Suite& suite, const ScenarioSpec& s, double
 
 double angular_momentum(const analytic::Lagrangian& model, const Eigen::VectorXd& q,
                         const Eigen::VectorXd& qd) {
-  const Arm& arm = model.arm();
-  double h = 0.0, omega = 0.0;
-  for (int i = 0; i < arm.dof(); ++i) {
-    omega += qd[i];
-    const Eigen::Vector2d p = model.com_position(q, i);
-    const Eigen::Vector2d v = model.com_jacobian(q, i) * qd;
-    h += arm.links[i].mass * (p.x() * v.y() - p.y() * v.x()) + arm.links[i].izz() * omega;
-  }
-  return h;
+  // The component along the base axis z_1, the one conserved without gravity,
+  // torque and damping; for a planar arm Σ m_i (c_i × v_ci)_z + Izz_i φ̇_i.
+  return model.base_angular_momentum(q, qd);
 }
 
 Trajectory run_trajectory(Engine& engine, const TrajectorySpec& spec) {
