@@ -74,9 +74,9 @@ class AnalyticEngine final : public Engine {
     if (formulation_ == Formulation::closed || formulation_ == Formulation::handout)
       require_planar(arm, "analytic:" + variant_ + " (the handout's planar equations)");
     if (formulation_ == Formulation::closed && arm.dof() != 2 && arm.dof() != 3)
-      throw InputError("analytic:closed covers 2 and 3 links; the arm has " + std::to_string(arm.dof()));
+      throw Unsupported("analytic:closed covers 2 and 3 links; the arm has " + std::to_string(arm.dof()));
     if (formulation_ == Formulation::handout && arm.dof() != 2)
-      throw InputError("analytic:handout is the handout's 2-link model; the arm has " +
+      throw Unsupported("analytic:handout is the handout's 2-link model; the arm has " +
                        std::to_string(arm.dof()));
     q_ = qd_ = Vector::Zero(arm.dof());
   }

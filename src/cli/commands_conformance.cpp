@@ -53,11 +53,13 @@ std::map<std::string, std::string> parse_options(const std::vector<std::string>&
 std::vector<Target> targets(const std::vector<std::string>& plugins,
                             const std::vector<std::string>& engines) {
   std::vector<Target> out;
+  // A variant that is wrong on purpose runs only when named exactly.
   auto wanted = [&](const std::string& name, const std::string& variant) {
-    if (engines.empty()) return !conformance::deliberately_wrong(name + ":" + variant);
+    const bool wrong = conformance::deliberately_wrong(name + ":" + variant);
+    if (engines.empty()) return !wrong;
     for (const std::string& e : engines) {
       const EngineId id = EngineId::parse(e);
-      if (id.name == name && (id.variant.empty() || id.variant == variant)) return true;
+      if (id.name == name && (id.variant == variant || (id.variant.empty() && !wrong))) return true;
     }
     return false;
   };
@@ -133,6 +135,27 @@ void add_conformance(CLI::App& app) {
                                            }};
         std::ostringstream cases;
         int suite_fail = 0, suite_skip = 0, suite_n = 0;
+        // An engine that refuses this arm (a planar-only engine given a
+        // spatial one) says so once, not once per check.
+        std::string refused;
+        try {
+          subject.make(1e-3);
+        } catch (const Unsupported& e) {
+          refused = e.what();
+        } catch (const std::exception&) {
+          // reported by every check below, with the message
+        }
+        if (!refused.empty()) {
+          std::printf("%-28s %-14s %-24s %-10s %-10s skip  (%s)\n", t.id.c_str(), arm.name.c_str(),
+                      "(every check)", "-", "-", brief(refused).c_str());
+          ++skip;
+          xml << "  <testsuite name=\"conformance." << results::xml_escape(t.id) << "."
+              << results::xml_escape(arm.name) << "\" tests=\"1\" failures=\"0\" skipped=\"1\">\n"
+              << "    <testcase classname=\"conformance." << results::xml_escape(t.id) << "."
+              << results::xml_escape(arm.name) << "\" name=\"builds_the_arm\">\n      <skipped message=\""
+              << results::xml_escape(refused) << "\"/>\n    </testcase>\n  </testsuite>\n";
+          continue;
+        }
         for (const std::string& check : conformance::check_names()) {
           const conformance::CheckResult r = conformance::run_check(check, subject, arm);
           ++suite_n;

@@ -31,7 +31,7 @@ ordered_json describe_engines() {
         std::unique_ptr<Engine> engine;
         try {
           engine = e.plugin->create(e.entry.name, arm, config);
-        } catch (const InputError&) {
+        } catch (const Unsupported&) {
           arm.links.resize(2);
           engine = e.plugin->create(e.entry.name, arm, config);
           jv["probed_on"] = "first two links of the default arm";

@@ -150,6 +150,27 @@ inline Residual joint_separation_residual(Engine& e) {
   return r;
 }
 
+// The engine's tip p_{N+1}(q) [m] and its 6 x N geometric Jacobian against
+// the analytic forward kinematics, relative to max(1, largest entry).
+inline Residual tip_position_residual(Engine& e, const analytic::Lagrangian& ref) {
+  States s(e.dof(), 5);
+  Residual r;
+  for (int k = 0; k < kStates; ++k) {
+    const Vector q = s.angles();
+    r.add(relative(e.tip_position(q), ref.tip_position(q)), k);
+  }
+  return r;
+}
+inline Residual tip_jacobian_residual(Engine& e, const analytic::Lagrangian& ref) {
+  States s(e.dof(), 6);
+  Residual r;
+  for (int k = 0; k < kStates; ++k) {
+    const Vector q = s.angles();
+    r.add(relative(e.tip_jacobian(q), ref.tip_jacobian(q)), k);
+  }
+  return r;
+}
+
 // One step of plan.dt from rest with a random torque: the engine's qd1 / dt
 // against the analytic model's, stepped by plan.scheme, or against qdd(q0)
 // when the plan names none (tolerances.hpp, one_step_plan). `make` builds

@@ -121,6 +121,15 @@ void energy(CheckResult& r, Engine& e, const Subject&, const analytic::Lagrangia
     judge(r, energy_residual(e, ref), energy_tolerance(e.info()), "round-off");
 }
 
+void tip_position(CheckResult& r, Engine& e, const Subject&, const analytic::Lagrangian& ref) {
+  if (offered(r, e.capabilities().tip_position, "tip position"))
+    judge(r, tip_position_residual(e, ref), kinematics_tolerance(e.info()), "round-off");
+}
+void tip_jacobian(CheckResult& r, Engine& e, const Subject&, const analytic::Lagrangian& ref) {
+  if (offered(r, e.capabilities().tip_jacobian, "tip Jacobian"))
+    judge(r, tip_jacobian_residual(e, ref), kinematics_tolerance(e.info()), "round-off");
+}
+
 void joint_separation(CheckResult& r, Engine& e, const Subject&, const analytic::Lagrangian&) {
   if (offered(r, e.capabilities().joint_separation, "joint separation"))
     judge(r, joint_separation_residual(e), joint_separation_tolerance(), "round-off");
@@ -227,6 +236,8 @@ const std::vector<Check>& checks() {
       {"bias", bias},
       {"energy", energy},
       {"joint_separation", joint_separation},
+      {"tip_position", tip_position},
+      {"tip_jacobian", tip_jacobian},
       {"queries_leave_the_state", queries_leave_the_state},
       {"one_step", one_step},
       {"deterministic", deterministic},
@@ -269,7 +280,9 @@ CheckResult run_check(const std::string& name, const Subject& subject, const Arm
 }
 
 const std::vector<std::string>& conformance_models() {
-  static const std::vector<std::string> models = {"arm3", "arm2", "arm3_damped"};
+  // Planar (only Izz matters), damped, and spatial (every inertia component,
+  // gyroscopic coupling; arm4_oblique has axes off the coordinate axes).
+  static const std::vector<std::string> models = {"arm3", "arm2", "arm3_damped", "arm3d", "arm4_oblique"};
   return models;
 }
 

@@ -112,6 +112,20 @@ inline double energy_tolerance(const EngineInfo& info) {
   return 0.0;
 }
 
+// --- Kinematics: the tip position [m] and the tip Jacobian against the
+// analytic forward kinematics at 20 random angles, relative to max(1, the
+// largest entry). Both sides compose the same rotations in double, so the
+// difference is round-off of link-length sized coordinates.
+inline double kinematics_tolerance(const EngineInfo& info) {
+  switch (engine_class(info)) {
+    // measured 5.0e-16 (the out-of-tree example's own kinematics, arm4_oblique): 100x
+    case EngineClass::reduced_float64: return 5e-14 * tolerance_scale();
+    case EngineClass::float32: return 1e-4 * tolerance_scale();
+    case EngineClass::maximal: return 1e-12 * tolerance_scale();
+  }
+  return 0.0;
+}
+
 // --- Joints of a maximal-coordinate engine right after set_state [m]: the
 // bodies are posed exactly, so the anchor gap is round-off of link-length
 // sized coordinates (measured 4.6e-16, ODE).
