@@ -1,7 +1,11 @@
 // The generated MJCF compiles to exactly the Arm: masses, inertias, frames,
-// joints and options, bit for bit; the committed models/*.xml are current.
+// joint axes, the tip site and options, bit for bit, planar and spatial; the
+// committed models/*.xml are current.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -24,9 +28,22 @@ Arm odd_arm() {
   return arm;
 }
 
-void expect_model_is_arm(const Arm& arm, double dt, mjtIntegrator integrator, const char* integrator_name) {
-  SCOPED_TRACE(arm.name);
-  ModelPtr m = load_mjcf(make_mjcf(arm, {dt, integrator_name}));
+Arm model_file(const std::string& name) {
+  return load_arm_file(std::string(CROSSDYN_SOURCE_DIR) + "/models/" + name + ".yaml");
+}
+
+// What MuJoCo 2.2's compiler makes of a joint axis (mjuu_normvec).
+std::array<double, 3> renormalised(const std::array<double, 3>& k) {
+  const double norm = std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]);
+  return {k[0] / norm, k[1] / norm, k[2] / norm};
+}
+
+double ulp(double x) { return std::nextafter(std::abs(x), 2.0) - std::abs(x); }
+
+void expect_model_is_arm(const Arm& arm, double dt, mjtIntegrator integrator, const char* integrator_name,
+                         bool tip_site = false) {
+  SCOPED_TRACE(arm.name + (tip_site ? " with tip site" : ""));
+  ModelPtr m = load_mjcf(make_mjcf(arm, {dt, integrator_name, tip_site}));
   const int n = arm.dof();
   ASSERT_EQ(m->nq, n);
   ASSERT_EQ(m->nv, n);
@@ -60,14 +77,19 @@ void expect_model_is_arm(const Arm& arm, double dt, mjtIntegrator integrator, co
     EXPECT_EQ(m->body_pos[3 * b + 2], 0.0);
     EXPECT_EQ(m->body_quat[4 * b + 0], 1.0);
     for (int k = 1; k < 4; ++k) EXPECT_EQ(m->body_quat[4 * b + k], 0.0);
-    // Hinge about +z at the body origin; nothing but the model's damping.
+    // Hinge about k_i (body frame) at the body origin; nothing but the
+    // model's damping. MuJoCo's compiler divides the axis by its norm again
+    // (k / sqrt(k·k) in double, exactly: checked bit for bit), which may move
+    // a component of a unit vector by 1 ulp (never more).
     EXPECT_EQ(m->jnt_type[i], mjJNT_HINGE);
     EXPECT_EQ(m->jnt_bodyid[i], b);
     EXPECT_EQ(m->jnt_limited[i], 0);
     for (int k = 0; k < 3; ++k) EXPECT_EQ(m->jnt_pos[3 * i + k], 0.0);
-    EXPECT_EQ(m->jnt_axis[3 * i + 0], 0.0);
-    EXPECT_EQ(m->jnt_axis[3 * i + 1], 0.0);
-    EXPECT_EQ(m->jnt_axis[3 * i + 2], 1.0);
+    const std::array<double, 3> axis = renormalised(l.axis);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(m->jnt_axis[3 * i + k], axis[k]) << "axis component " << k;
+      EXPECT_LE(std::abs(axis[k] - l.axis[k]), ulp(l.axis[k])) << "axis component " << k;
+    }
     EXPECT_EQ(m->jnt_stiffness[i], 0.0);
     EXPECT_EQ(m->qpos0[i], 0.0);
     EXPECT_EQ(m->dof_damping[i], l.damping);
@@ -81,6 +103,17 @@ void expect_model_is_arm(const Arm& arm, double dt, mjtIntegrator integrator, co
     EXPECT_EQ(m->geom_conaffinity[g], 0);
     EXPECT_EQ(m->geom_size[3 * g + 0], 0.5 * arm.links[g].length);
   }
+  // The tip site, only when asked for: (a_N, 0, 0) in the last body.
+  ASSERT_EQ(m->nsite, tip_site ? 1 : 0);
+  if (tip_site) {
+    EXPECT_EQ(mj_name2id(m.get(), mjOBJ_SITE, kTipSite), 0);
+    EXPECT_EQ(m->site_bodyid[0], n);
+    EXPECT_EQ(m->site_pos[0], arm.links.back().length);
+    EXPECT_EQ(m->site_pos[1], 0.0);
+    EXPECT_EQ(m->site_pos[2], 0.0);
+    EXPECT_EQ(m->site_quat[0], 1.0);
+    for (int k = 1; k < 4; ++k) EXPECT_EQ(m->site_quat[k], 0.0);
+  }
 }
 
 TEST(Mjcf, CompiledModelIsTheArm) {
@@ -90,6 +123,50 @@ TEST(Mjcf, CompiledModelIsTheArm) {
   one.name = "one";
   one.links = {{0.4, 0.02, 0.03, 0.7, 0.2}};
   expect_model_is_arm(one, 2e-4, mjINT_IMPLICIT, "implicit");
+  expect_model_is_arm(default_arm(), 1e-4, mjINT_RK4, "RK4", true);  // as the engine compiles it
+}
+
+TEST(Mjcf, CompiledSpatialModelIsTheArm) {
+  // Joint axes named (arm3d: y, z, x) and oblique unit vectors
+  // (arm4_oblique), width != height on every link, so all three principal
+  // moments and every axis component are checked.
+  for (const char* name : {"arm3d", "arm4_oblique"}) {
+    const Arm arm = model_file(name);
+    expect_model_is_arm(arm, 1e-3, mjINT_EULER, "Euler");
+    expect_model_is_arm(arm, 1e-4, mjINT_RK4, "RK4", true);
+    // The committed models' axes survive MuJoCo's normalisation bit for bit:
+    // MuJoCo and the analytic model turn about the very same doubles.
+    for (const Link& l : arm.links) EXPECT_EQ(renormalised(l.axis), l.axis) << name;
+  }
+  // Axes that are not short decimals on the odd arm.
+  Arm odd = odd_arm();
+  const double axes[5][3] = {
+      {0.6, 0.0, 0.8}, {0.0, -1.0, 0.0}, {1.0, 2.0, 2.0}, {-0.3, 0.4, -1.2}, {1, 1, 1}};
+  for (int i = 0; i < 5; ++i) {
+    const double norm =
+        std::sqrt(axes[i][0] * axes[i][0] + axes[i][1] * axes[i][1] + axes[i][2] * axes[i][2]);
+    for (int k = 0; k < 3; ++k) odd.links[i].axis[k] = axes[i][k] / norm;  // as the loader scales them
+  }
+  expect_model_is_arm(odd, 1.0 / 3000.0, mjINT_IMPLICIT, "implicit", true);
+  // Measured: here MuJoCo moves some components by 1 ulp (a relative change
+  // of ~1e-16 in an axis, far below anything the dynamics checks resolve).
+  int moved = 0;
+  for (const Link& l : odd.links)
+    for (int k = 0; k < 3; ++k) moved += renormalised(l.axis)[k] != l.axis[k];
+  std::printf("measured: MuJoCo's axis normalisation moved %d of 15 odd-arm axis components by 1 ulp\n",
+              moved);
+}
+
+TEST(Mjcf, HeaderCommentSaysPlanarOnlyForPlanarArms) {
+  const std::string planar = make_mjcf(default_arm()), spatial = make_mjcf(model_file("arm3d"));
+  EXPECT_NE(planar.find("The arm moves in the world x-y plane"), std::string::npos);
+  EXPECT_EQ(spatial.find("x-y plane"), std::string::npos) << spatial;
+  EXPECT_NE(spatial.find("A spatial arm"), std::string::npos) << spatial;
+  // Every axis is listed in the comment and given to its joint.
+  for (const char* text : {"joint1: 0 1 0", "joint2: 0 0 1", "joint3: 1 0 0",
+                           "name=\"joint1\" type=\"hinge\" pos=\"0 0 0\" axis=\"0 1 0\"",
+                           "name=\"joint3\" type=\"hinge\" pos=\"0 0 0\" axis=\"1 0 0\""})
+    EXPECT_NE(spatial.find(text), std::string::npos) << text;
 }
 
 TEST(Mjcf, NumbersHave17SignificantDigits) {
@@ -107,7 +184,7 @@ std::string read_file(const std::string& path) {
 }
 
 TEST(Mjcf, CommittedModelsAreGeneratorOutput) {
-  for (const char* name : {"arm3", "arm2"}) {
+  for (const char* name : {"arm3", "arm2", "arm3d", "arm4_oblique"}) {
     const std::string dir = std::string(CROSSDYN_SOURCE_DIR) + "/models/";
     const Arm arm = load_arm_file(dir + name + ".yaml");
     EXPECT_EQ(read_file(dir + name + ".xml"), make_mjcf(arm))
