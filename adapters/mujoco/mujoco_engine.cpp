@@ -10,10 +10,16 @@
 //             derivatives; `implicitfast` does not exist yet)
 //
 // Joint coordinates: q = qpos, qd = qvel, both relative joint angles about
-// +z exactly as in the contract, since each hinge is about its body's z axis
-// and every body frame is parallel to its parent's at q = 0.
+// each joint's axis k_i exactly as in the contract (planar or spatial): each
+// hinge is about k_i in its own body's frame, every body frame is parallel
+// to its parent's at q = 0, and MuJoCo composes body orientations as
+// R_i = R_{i-1} Rot(k_i, q_i).
 //
-// Queries (inverse/forward dynamics, mass matrix, bias, energy) run on a
+// The tip p_{N+1} is a site at (a_N, 0, 0) in the last body: its position is
+// site_xpos after mj_kinematics, its Jacobian mj_jacSite's (after
+// mj_kinematics and mj_comPos, which fill the cdof and subtree_com it reads).
+//
+// Queries (inverse/forward dynamics, mass matrix, bias, energy, tip) run on a
 // second mjData, so they never change the stepping state (qpos, qvel, time,
 // warm starts) of the first.
 #include <cstdio>
@@ -62,13 +68,19 @@ class MujocoEngine final : public Engine {
  public:
   MujocoEngine(const Arm& arm, const EngineConfig& config)
       : Engine(arm, config), variant_(find_variant(config.variant)) {
-    require_planar(arm, "mujoco (this adapter version)");
     OptionReader options("mujoco", config.options);
     options.finish();  // no engine options yet: anything given is a typo
-    model_ = load_mjcf(make_mjcf(arm, {config.dt, variant_.mjcf}));
+    MjcfOptions mjcf;
+    mjcf.timestep = config.dt;
+    mjcf.integrator = variant_.mjcf;
+    mjcf.tip_site = true;
+    model_ = load_mjcf(make_mjcf(arm, mjcf));
     if (model_->nq != arm.dof() || model_->nv != arm.dof())
       throw EngineError("mujoco: the compiled model has nq=" + std::to_string(model_->nq) + ", nv=" +
                         std::to_string(model_->nv) + " for " + std::to_string(arm.dof()) + " joints");
+    tip_site_ = mj_name2id(model_.get(), mjOBJ_SITE, kTipSite);
+    if (tip_site_ < 0 || model_->site_bodyid[tip_site_] != arm.dof())
+      throw EngineError("mujoco: the compiled model has no tip site on the last body");
     data_ = make_data(model_.get());
     scratch_ = make_data(model_.get());
     // Start from rest at q = 0 with consistent derived quantities.
@@ -81,6 +93,7 @@ class MujocoEngine final : public Engine {
     i.variant = variant_.variant;
     i.library = "MuJoCo";
     i.version = library_version();
+    i.version_source = "library";  // mj_version() of the loaded libmujoco
     i.precision = sizeof(mjtNum) == 8 ? "float64" : "float32";
     i.coordinates = "reduced";
     i.integrator = variant_.description;
@@ -91,6 +104,9 @@ class MujocoEngine final : public Engine {
     if (variant_.variant == std::string("rk4")) i.matched_integrator = "rk4";
     if (variant_.variant == std::string("euler") && !arm().has_damping()) i.matched_integrator = "euler";
     const auto& g = arm().gravity;
+    const std::string gravity_note =
+        arm().is_planar() ? "m/s², from the model; the arm moves in the x-y plane"
+                          : "m/s², world frame, from the model (a spatial arm: joints about their own axes)";
     i.settings = {
         {"integrator", variant_.mjcf, "Euler", "from the engine variant"},
         {"timestep", format_exact(dt()), "0.002", "s, from --dt"},
@@ -102,7 +118,7 @@ class MujocoEngine final : public Engine {
         {"frictionloss", "0", "0", "N·m, dry joint friction: none in the contract"},
         {"joint_limits", "none", "none", "hinges are unlimited"},
         {"gravity", format_exact(g[0]) + " " + format_exact(g[1]) + " " + format_exact(g[2]), "0 0 -9.81",
-         "m/s², from the model; the arm moves in the x-y plane"},
+         gravity_note},
         {"inertiafromgeom", "false", "auto",
          "mass and inertia from <inertial> only; geoms are visual and carry no mass"},
     };
@@ -117,7 +133,10 @@ class MujocoEngine final : public Engine {
     c.bias = {Support::native, "qfrc_bias after mj_forward"};
     c.energy = {Support::native, "d->energy after mj_forward (<flag energy=\"enable\"/>)"};
     c.joint_separation = {Support::none, "reduced coordinates: joints cannot separate"};
-    c.tip_position = c.tip_jacobian = {Support::none, "not built yet for ABI 3 in this adapter"};
+    c.tip_position = {Support::native,
+                      "site_xpos of a site at (a_N, 0, 0) on the last body, after mj_kinematics"};
+    c.tip_jacobian = {Support::native,
+                      "mj_jacSite (jacp rows 0-2, jacr rows 3-5) after mj_kinematics, mj_comPos"};
     return c;
   }
 
@@ -169,6 +188,26 @@ class MujocoEngine final : public Engine {
     trapped("mujoco: mj_forward", [&] { mj_forward(model_.get(), d); });
     return copy_out(d->qfrc_bias);  // C qd + G; damping is in qfrc_passive
   }
+  Eigen::Vector3d do_tip_position(const Vector& q) override {
+    mjData* d = load_scratch(q, Vector::Zero(dof()));
+    trapped("mujoco: mj_kinematics", [&] { mj_kinematics(model_.get(), d); });
+    return Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tip_site_);
+  }
+  Matrix do_tip_jacobian(const Vector& q) override {
+    mjData* d = load_scratch(q, Vector::Zero(dof()));
+    // MuJoCo's Jacobians are 3 x nv, row-major: translation (jacp) and
+    // rotation (jacr) of the point fixed to the site's body.
+    using Rows = Eigen::Matrix<mjtNum, 3, Eigen::Dynamic, Eigen::RowMajor>;
+    Rows jacp(3, dof()), jacr(3, dof());
+    trapped("mujoco: mj_jacSite", [&] {
+      mj_kinematics(model_.get(), d);
+      mj_comPos(model_.get(), d);  // cdof and subtree_com, which mj_jac reads
+      mj_jacSite(model_.get(), d, jacp.data(), jacr.data(), tip_site_);
+    });
+    Matrix J(6, dof());
+    J << jacp, jacr;  // linear rows [m/rad] first, then angular [1]
+    return J;
+  }
   Energy do_energy() override {
     // After mj_step d->energy still describes the state before the step, so
     // recompute it for the current state on the scratch data.
@@ -200,8 +239,9 @@ class MujocoEngine final : public Engine {
 
   const VariantInfo& variant_;
   ModelPtr model_;
-  DataPtr data_;     // the stepping state
-  DataPtr scratch_;  // queries
+  int tip_site_ = -1;  // site id of the tip p_{N+1}
+  DataPtr data_;       // the stepping state
+  DataPtr scratch_;    // queries
 };
 
 class MujocoPlugin final : public Plugin {
@@ -219,7 +259,7 @@ class MujocoPlugin final : public Plugin {
   std::vector<std::string> export_formats() const override { return {"mjcf"}; }
   std::string export_model(const std::string& format, const Arm& arm) const override {
     if (format != "mjcf") throw InputError("mujoco: cannot export format '" + format + "' (only mjcf)");
-    return make_mjcf(arm);  // dt 1e-3 s, MuJoCo's default integrator (Euler)
+    return make_mjcf(arm);  // dt 1e-3 s, MuJoCo's default integrator (Euler), no tip site
   }
 };
 
