@@ -16,6 +16,7 @@ target_link_libraries(crossdyn-mujoco-tests PRIVATE GTest::gtest_main crossdyn_c
                                                     crossdyn_warnings)
 target_compile_definitions(crossdyn-mujoco-tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}
                            CROSSDYN_MUJOCO_PLUGIN="$<TARGET_FILE:crossdyn-mujoco>"
+                           CROSSDYN_ANALYTIC_PLUGIN="$<TARGET_FILE:crossdyn-analytic>"
                            CROSSDYN_EXE="$<TARGET_FILE:crossdyn>")
 # The command-line tests run crossdyn with the mujoco and analytic engines.
 add_dependencies(crossdyn-mujoco-tests crossdyn-mujoco crossdyn crossdyn-analytic)

@@ -64,8 +64,6 @@ TEST_F(Arm3dInverseCli, MujocoGivesTheContractTorque) {
 
 TEST_F(Arm3dInverseCli, MujocoAgreesWithTheAnalyticEngine) {
   const testing::CommandResult analytic = inverse("analytic");
-  if (analytic.status == 2 && analytic.err.find("planar arms only") != std::string::npos)
-    GTEST_SKIP() << "the analytic engine does not take spatial arms yet: " << analytic.err;
   ASSERT_EQ(analytic.status, 0) << analytic.err;
   const testing::CommandResult mujoco = inverse("mujoco");
   ASSERT_EQ(mujoco.status, 0) << mujoco.err;
@@ -73,8 +71,8 @@ TEST_F(Arm3dInverseCli, MujocoAgreesWithTheAnalyticEngine) {
   ASSERT_EQ(a.size(), m.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
     ASSERT_EQ(a[k].size(), m[k].size());
-    // Round-off of torques up to ~100 N·m (measured in spatial_test.cpp
-    // against Newton–Euler: ~1e-15 relative).
+    // Round-off of torques up to ~20 N·m: measured 1.4e-14 N·m (the two
+    // rows here); bound ~70x.
     for (std::size_t i = 0; i < a[k].size(); ++i)
       EXPECT_NEAR(m[k][i], a[k][i], 1e-12) << "row " << k + 1 << " tau" << i + 1;
   }

@@ -2,13 +2,15 @@
 // references that share no code with MuJoCo:
 //  - the contract's cross-checked torque on models/arm3d.yaml;
 //  - inverse and forward dynamics, mass matrix, bias and energy against the
-//    analytic world-frame recursive Newton–Euler (src/analytic/newton_euler),
-//    on arm3d, arm4_oblique and a damped arm3d;
+//    analytic world-frame recursive Newton–Euler (src/analytic/newton_euler)
+//    and the analytic Lagrangian, on arm3d, arm4_oblique and a damped arm3d;
 //  - the tip p_{N+1} and its 6 x N Jacobian against the contract's frame
-//    formula (Eigen::AngleAxis), finite differences of the tip, and for the
-//    planar arm the handout's closed form;
+//    formula (Eigen::AngleAxis), finite differences of the tip, the
+//    Lagrangian's forward kinematics, and for the planar arm the handout's
+//    closed form;
 //  - RK4 at dt 1e-4 against an RKF78 reference over Newton–Euler, and Euler
-//    against semi-implicit Euler over Newton–Euler forward dynamics;
+//    against analytic:euler and against semi-implicit Euler over
+//    Newton–Euler forward dynamics;
 //  - a swapped width/height (Iyy <-> Izz) on one link, which the dynamics
 //    checks catch on arm3d and cannot see on arm3 (width = height there).
 //
@@ -18,10 +20,13 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cstdio>
+#include <functional>
+#include <memory>
 #include <random>
 #include <utility>
 
 #include "analytic/integrators.hpp"
+#include "analytic/lagrangian.hpp"
 #include "analytic/newton_euler.hpp"
 #include "engine/registry.hpp"
 #include "model/model_file.hpp"
@@ -35,6 +40,7 @@ using Matrix = Eigen::MatrixXd;
 std::unique_ptr<Engine> make(const std::string& id, const Arm& arm, double dt = 1e-3) {
   Registry& r = Registry::instance();
   if (!r.find("mujoco")) r.load_plugin(CROSSDYN_MUJOCO_PLUGIN);
+  if (!r.find("analytic")) r.load_plugin(CROSSDYN_ANALYTIC_PLUGIN);
   EngineConfig config;
   config.dt = dt;
   return r.create(EngineId::parse(id), arm, config);
@@ -84,40 +90,72 @@ TEST(MujocoSpatial, ReproducesTheContractTorqueOnArm3d) {
 }
 
 // ---------------------------------------------------------------------------
-// Dynamics against Newton–Euler.
+// Dynamics against the analytic models.
+
+// One analytic model of the arm, as the checks below need it.
+struct Reference {
+  std::string name;
+  std::function<Vector(const Vector&, const Vector&, const Vector&)> inverse;  // damping included [N·m]
+  std::function<Matrix(const Vector&)> mass;                                   // [kg·m²]
+  std::function<Vector(const Vector&, const Vector&)> bias;                    // C qd + G [N·m]
+  std::function<Energy(const Vector&, const Vector&)> energy;                  // [J]
+};
+
+// The world-frame recursive Newton–Euler (link velocities and forces).
+Reference newton_euler(const Arm& arm) {
+  auto ne = std::make_shared<analytic::NewtonEulerT<double>>(arm);
+  Vector damping(arm.dof());
+  for (int i = 0; i < arm.dof(); ++i) damping[i] = arm.links[i].damping;
+  return {"Newton-Euler",
+          [ne](const Vector& q, const Vector& qd, const Vector& qdd) { return ne->inverse(q, qd, qdd); },
+          [ne](const Vector& q) { return ne->mass_matrix(q); },
+          [ne, damping](const Vector& q, const Vector& qd) {
+            return Vector(ne->bias_and_damping(q, qd) - damping.cwiseProduct(qd));
+          },
+          [arm](const Vector& q, const Vector& qd) { return analytic::link_energy(arm, q, qd); }};
+}
+
+// The Lagrangian (Jacobians, Christoffel symbols).
+Reference lagrangian(const Arm& arm) {
+  auto l = std::make_shared<analytic::Lagrangian>(arm);
+  return {
+      "Lagrangian",
+      [l](const Vector& q, const Vector& qd, const Vector& qdd) { return l->inverse_dynamics(q, qd, qdd); },
+      [l](const Vector& q) { return l->mass_matrix(q); },
+      [l](const Vector& q, const Vector& qd) { return l->bias(q, qd); },
+      [l](const Vector& q, const Vector& qd) { return l->energy(q, qd); }};
+}
 
 struct DynamicsResiduals {  // worst relative error over the states
   double inverse = 0, mass = 0, bias = 0, energy = 0;
   double forward = 0;         // qdd from the engine's forward dynamics
-  double forward_torque = 0;  // Newton–Euler's tau for that qdd (backward error)
+  double forward_torque = 0;  // the reference's tau for that qdd (backward error)
   double condition = 0;       // largest cond(M) over the states, for the record
 };
 
-// `engine` runs the arm it was built from; `truth` is the arm the answers
-// should belong to (the same, unless a test built the engine wrong on purpose).
-DynamicsResiduals dynamics_residuals(Engine& engine, const Arm& truth, int states = 200) {
-  const analytic::NewtonEulerT<double> ne(truth);
-  const int n = truth.dof();
-  Vector damping(n);
-  for (int i = 0; i < n; ++i) damping[i] = truth.links[i].damping;
+// `engine` runs the arm it was built from; `truth` is the model of the arm
+// the answers should belong to (the same arm, unless a test built the engine
+// wrong on purpose).
+DynamicsResiduals dynamics_residuals(Engine& engine, const Reference& truth, int states = 200) {
+  const int n = engine.dof();
   std::mt19937_64 rng(11);
   DynamicsResiduals r;
   for (int k = 0; k < states; ++k) {
     // Angles anywhere, rates up to 3 rad/s, accelerations up to 10 rad/s².
     const Vector q = random_vector(rng, n, 3.14), qd = random_vector(rng, n, 3.0),
                  qdd = random_vector(rng, n, 10.0);
-    const Vector tau = ne.inverse(q, qd, qdd);
+    const Vector tau = truth.inverse(q, qd, qdd);
     r.inverse = std::max(r.inverse, relative(engine.inverse_dynamics(q, qd, qdd), tau));
     const Vector forward = engine.forward_dynamics(q, qd, tau);
     r.forward = std::max(r.forward, relative(forward, qdd));
-    r.forward_torque = std::max(r.forward_torque, relative(ne.inverse(q, qd, forward), tau));
-    const Eigen::SelfAdjointEigenSolver<Matrix> eig(ne.mass_matrix(q));
+    r.forward_torque = std::max(r.forward_torque, relative(truth.inverse(q, qd, forward), tau));
+    const Matrix M = truth.mass(q);
+    const Eigen::SelfAdjointEigenSolver<Matrix> eig(M);
     r.condition = std::max(r.condition, eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff());
-    r.mass = std::max(r.mass, relative(engine.mass_matrix(q), ne.mass_matrix(q)));
-    const Vector bias = ne.bias_and_damping(q, qd) - damping.cwiseProduct(qd);  // C qd + G
-    r.bias = std::max(r.bias, relative(engine.bias(q, qd), bias));
+    r.mass = std::max(r.mass, relative(engine.mass_matrix(q), M));
+    r.bias = std::max(r.bias, relative(engine.bias(q, qd), truth.bias(q, qd)));
     engine.set_state(q, qd);
-    const Energy e = engine.energy(), want = analytic::link_energy(truth, q, qd);
+    const Energy e = engine.energy(), want = truth.energy(q, qd);
     r.energy = std::max(r.energy, relative(Eigen::Vector2d(e.kinetic, e.potential),
                                            Eigen::Vector2d(want.kinetic, want.potential)));
   }
@@ -126,14 +164,15 @@ DynamicsResiduals dynamics_residuals(Engine& engine, const Arm& truth, int state
 
 // 1e-12 relative (the bar) for inverse dynamics, mass matrix, bias,
 // energy and the torque residual of forward dynamics. Measured worst over
-// these arms and variants (printed below): 7.3e-15 (inverse 4.0e-15, mass
-// 2.0e-15, bias 5.8e-15, energy 1.5e-15, torque residual 7.3e-15), round-off
-// of terms up to ~100 N·m and kg·m²; bound ~100x.
+// these arms and variants (printed below), against Newton–Euler / the
+// Lagrangian: inverse 4.0e-15 / 4.7e-15, mass 2.0e-15 / 1.8e-15, bias
+// 5.8e-15 / 6.0e-15, energy 1.5e-15 / 1.6e-15, torque residual 7.3e-15 /
+// 5.7e-15: round-off of terms up to ~100 N·m and kg·m²; bound ~100x.
 constexpr double kDynamicsTol = 1e-12;
 // qdd itself: forward dynamics solves with M, so round-off grows by cond(M).
 // On arm3d cond(M) reaches 1.9e4 (the last link rolls about its own length,
-// Ixx = 4.3e-4 kg·m²), eps cond(M) = 4e-12; measured 1.5e-12 (2.8e-14 on
-// arm4_oblique, cond 9.6e2). Bound ~100x.
+// Ixx = 4.3e-4 kg·m²), eps cond(M) = 4e-12; measured 1.5e-12 / 1.6e-12
+// (3.2e-14 on arm4_oblique, cond 9.6e2). Bound ~100x.
 constexpr double kForwardTol = 1e-10;
 
 bool passes(const DynamicsResiduals& r) {
@@ -150,18 +189,20 @@ void print(const std::string& what, const DynamicsResiduals& r) {
 
 class MujocoSpatialDynamics : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(MujocoSpatialDynamics, MatchesNewtonEuler) {
+TEST_P(MujocoSpatialDynamics, MatchesTheAnalyticModels) {
   for (const Arm& arm : {model("arm3d"), model("arm4_oblique"), damped_arm3d()}) {
-    SCOPED_TRACE(arm.name);
     auto engine = make(GetParam(), arm);
-    const DynamicsResiduals r = dynamics_residuals(*engine, arm);
-    EXPECT_LT(r.inverse, kDynamicsTol);
-    EXPECT_LT(r.mass, kDynamicsTol);
-    EXPECT_LT(r.bias, kDynamicsTol);
-    EXPECT_LT(r.energy, kDynamicsTol);
-    EXPECT_LT(r.forward_torque, kDynamicsTol);
-    EXPECT_LT(r.forward, kForwardTol);
-    print(GetParam() + " " + arm.name + " vs Newton-Euler", r);
+    for (const Reference& reference : {newton_euler(arm), lagrangian(arm)}) {
+      SCOPED_TRACE(arm.name + " vs " + reference.name);
+      const DynamicsResiduals r = dynamics_residuals(*engine, reference);
+      EXPECT_LT(r.inverse, kDynamicsTol);
+      EXPECT_LT(r.mass, kDynamicsTol);
+      EXPECT_LT(r.bias, kDynamicsTol);
+      EXPECT_LT(r.energy, kDynamicsTol);
+      EXPECT_LT(r.forward_torque, kDynamicsTol);
+      EXPECT_LT(r.forward, kForwardTol);
+      print(GetParam() + " " + arm.name + " vs " + reference.name, r);
+    }
   }
 }
 
@@ -181,14 +222,18 @@ TEST(MujocoSpatial, SwappedWidthHeightFailsOnArm3dButNotOnArm3) {
       Arm wrong = truth;
       std::swap(wrong.links[j].width, wrong.links[j].height);  // Iyy <-> Izz of link j+1
       auto engine = make("mujoco", wrong);
-      const DynamicsResiduals r = dynamics_residuals(*engine, truth, 50);
-      print(std::string(name) + " with link " + std::to_string(j + 1) + " width <-> height", r);
-      if (std::string(name) == "arm3") {
-        EXPECT_TRUE(passes(r)) << "link " << j + 1;
-      } else {
-        EXPECT_FALSE(passes(r)) << "link " << j + 1;
-        // By far: the inverse dynamics alone is off by over 1e3 times its bound.
-        EXPECT_GT(r.inverse, 1e3 * kDynamicsTol) << "link " << j + 1;
+      for (const Reference& reference : {newton_euler(truth), lagrangian(truth)}) {
+        const DynamicsResiduals r = dynamics_residuals(*engine, reference, 50);
+        print(std::string(name) + " with link " + std::to_string(j + 1) + " width <-> height vs " +
+                  reference.name,
+              r);
+        if (std::string(name) == "arm3") {
+          EXPECT_TRUE(passes(r)) << "link " << j + 1 << " vs " << reference.name;
+        } else {
+          EXPECT_FALSE(passes(r)) << "link " << j + 1 << " vs " << reference.name;
+          // By far: the inverse dynamics alone is off by over 1e3 times its bound.
+          EXPECT_GT(r.inverse, 1e3 * kDynamicsTol) << "link " << j + 1 << " vs " << reference.name;
+        }
       }
     }
   }
@@ -253,8 +298,9 @@ TEST(MujocoSpatial, TipPositionAndJacobian) {
     const Capabilities caps = engine->capabilities();
     EXPECT_EQ(caps.tip_position.support, Support::native);
     EXPECT_EQ(caps.tip_jacobian.support, Support::native);
+    const analytic::Lagrangian lagrangian(arm);
     std::mt19937_64 rng(5);
-    double worst_tip = 0, worst_jac = 0, worst_fd = 0, worst_planar = 0;
+    double worst_tip = 0, worst_jac = 0, worst_fd = 0, worst_planar = 0, worst_lagrangian = 0;
     for (int k = 0; k < 200; ++k) {
       const Vector q = random_vector(rng, arm.dof(), 3.14);
       const Kinematics want = contract_kinematics(arm, q);
@@ -263,6 +309,8 @@ TEST(MujocoSpatial, TipPositionAndJacobian) {
       worst_tip = std::max(worst_tip, max_abs(tip - want.tip));
       worst_jac = std::max(worst_jac, max_abs(J - want.jacobian));
       worst_fd = std::max(worst_fd, max_abs(J.topRows(3) - finite_difference_linear_jacobian(*engine, q)));
+      worst_lagrangian = std::max({worst_lagrangian, max_abs(tip - lagrangian.tip_position(q)),
+                                   max_abs(J - lagrangian.tip_jacobian(q))});
       if (arm.is_planar()) {
         // The handout's end effector: x = Σ a_i cos φ_i, y = Σ a_i sin φ_i,
         // φ_i = q_1 + ... + q_i; Jacobian rows (-Σ_{i≥j} a_i sin φ_i,
@@ -288,13 +336,14 @@ TEST(MujocoSpatial, TipPositionAndJacobian) {
     EXPECT_LT(worst_tip, kTipTol);
     EXPECT_LT(worst_jac, kJacobianTol);
     EXPECT_LT(worst_fd, kFiniteDifferenceTol);
+    EXPECT_LT(worst_lagrangian, kJacobianTol);
     if (arm.is_planar()) {
       EXPECT_LT(worst_planar, kJacobianTol);
     }
     std::printf(
         "measured: %s tip vs contract frames %.2g m, Jacobian vs frames %.2g, linear rows vs finite "
-        "differences %.2g m/rad, planar closed form %.2g\n",
-        name, worst_tip, worst_jac, worst_fd, worst_planar);
+        "differences %.2g m/rad, planar closed form %.2g, Lagrangian's tip and Jacobian %.2g\n",
+        name, worst_tip, worst_jac, worst_fd, worst_planar, worst_lagrangian);
   }
 }
 
@@ -393,6 +442,36 @@ TEST(MujocoSpatial, EulerIsSemiImplicitEulerOverNewtonEuler) {
   std::printf(
       "measured: arm3d mujoco:euler vs semi-implicit Euler over Newton-Euler, 1000 steps of 1 ms: "
       "q %.2g rad, qd %.2g rad/s\n",
+      worst_q, worst_qd);
+}
+
+TEST(MujocoSpatial, EulerIsAnalyticEuler) {
+  // mujoco:euler against analytic:euler (the Lagrangian, semi-implicit
+  // Euler), same dt and torque, on arm3d: the same scheme over the same
+  // model, so they differ by round-off carried along the motion (each qdd
+  // carries ~eps cond(M), see kForwardTol). Measured (printed below) over
+  // 1000 steps of 1 ms: 2.6e-12 rad in q, 1.1e-11 rad/s in qd.
+  const double h = 1e-3;
+  const Arm arm = model("arm3d");
+  const Vector tau = Eigen::Vector3d(1.0, -2.0, 0.5);
+  auto mujoco = make("mujoco:euler", arm, h);
+  auto analytic = make("analytic:euler", arm, h);
+  ASSERT_EQ(mujoco->info().matched_integrator, "euler");
+  const Vector q0 = initial(3, 0.3, -0.5), qd0 = initial(3, 0.8, -1.2);
+  mujoco->set_state(q0, qd0);
+  analytic->set_state(q0, qd0);
+  double worst_q = 0.0, worst_qd = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    mujoco->step(tau);
+    analytic->step(tau);
+    worst_q = std::max(worst_q, max_abs(mujoco->q() - analytic->q()));
+    worst_qd = std::max(worst_qd, max_abs(mujoco->qd() - analytic->qd()));
+  }
+  // Round-off: ~100x the measured worst.
+  EXPECT_LT(worst_q, 3e-10);
+  EXPECT_LT(worst_qd, 1e-9);
+  std::printf(
+      "measured: arm3d mujoco:euler vs analytic:euler, 1000 steps of 1 ms: q %.2g rad, qd %.2g rad/s\n",
       worst_q, worst_qd);
 }
 
