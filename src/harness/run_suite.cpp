@@ -288,9 +288,9 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
              }});
       }
   const std::vector<JobOutcome> ref_out = run_isolated(ref_jobs, jobs, suite.timeout, progress("references"));
-  // A reference that cannot be computed (the analytic model does not cover
-  // the arm, say) fails every run of that scenario on that model, with the
-  // reason; the other scenarios and models still run.
+  // A reference that cannot be computed (its job threw, crashed or timed
+  // out) fails every run of that scenario on that model, with the reason;
+  // the other scenarios and models still run.
   std::map<std::pair<std::string, std::string>, ReferenceSet> refs;         // (scenario, model) -> references
   std::map<std::pair<std::string, std::string>, std::string> no_reference;  // (scenario, model) -> why
   for (std::size_t i = 0; i < needed.size(); ++i) {

@@ -29,16 +29,12 @@ double TrajectorySetup::energy_scale(const SuiteModel& m) const {
   if (scale > 0.0) return scale;
   // No gravity: the initial kinetic energy is the natural scale (the
   // reference's, which starts from the same state through the same model).
-  const double t0 = analytic_model(s.arm).energy(s.q0, s.qd0).kinetic;
+  const double t0 = analytic::Lagrangian(s.arm).energy(s.q0, s.qd0).kinetic;
   return t0 > 0.0 ? t0 : s.arm.energy_scale_or_kinetic();
 }
 
 std::string TrajectorySetup::energy_scale_text(const SuiteModel& m) const {
-  try {
-    return caption_number(energy_scale(m)) + " J";
-  } catch (const EngineError&) {  // no analytic model of this arm: its runs say why
-    return "not known";
-  }
+  return caption_number(energy_scale(m)) + " J";
 }
 
 Json TrajectorySetup::params(const SuiteModel& m, const std::string& step_key, const Json& step) const {
@@ -114,7 +110,7 @@ std::vector<MetricInfo> trajectory_metric_info(const std::vector<MetricInfo>& ex
 void trajectory_metrics(const TrajectorySetup& setup, const SuiteModel& m, const TrajectorySpec& spec,
                         const Trajectory& run, const Reference& ref, Json& metrics, Json& series) {
   const std::vector<double> err = angle_errors(run, ref.trajectory);
-  const std::vector<double> tip = tip_distances(analytic_model(spec.arm), run, ref.trajectory);
+  const std::vector<double> tip = tip_distances(analytic::Lagrangian(spec.arm), run, ref.trajectory);
   const double scale = setup.energy_scale(m);
   std::vector<double> drift(run.t.size());
   const double e0 = run.kinetic[0] + run.potential[0];

@@ -23,7 +23,7 @@ class Kinematics final : public Scenario {
     const Arm& arm = ctx.model.arm;
     auto engine = ctx.make(arm, 1e-3);
     const Capabilities caps = engine->capabilities();
-    const analytic::Lagrangian model = analytic_model(arm);
+    const analytic::Lagrangian model(arm);
     RandomStates draw(seed_, arm.dof());
     double position = 0.0;  // max |p − p_ref| [m]
     ErrorStats jacobian;
