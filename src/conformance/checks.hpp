@@ -72,12 +72,23 @@ inline Residual inverse_dynamics_residual(Engine& e, const analytic::Lagrangian&
   return r;
 }
 
+// Normwise backward error of the engine's accelerations: the analytic
+// torque that produces them, minus the torque applied, over the size of the
+// terms summed, ‖M‖∞ ‖qdd‖∞ + ‖C qd + G + D qd‖∞ + ‖tau‖∞ (Rigal–Gaches).
+// Unlike the forward error |qdd − qdd_ref| it does not grow with the
+// condition number of M (up to 1.9e4 on arm3d, whose last link rolls about
+// its own length with a tiny Ixx), so one round-off bound holds for every
+// arm, while an error in the engine's M, bias or damping still shows in full.
 inline Residual forward_dynamics_residual(Engine& e, const analytic::Lagrangian& ref) {
   States s(e.dof());
   Residual r;
   for (int k = 0; k < kStates; ++k) {
     const Vector q = s.angles(), qd = s.rates(), tau = s.uniform(30.0);
-    r.add(relative(e.forward_dynamics(q, qd, tau), ref.forward_dynamics(q, qd, tau)), k);
+    const Vector qdd = e.forward_dynamics(q, qd, tau);
+    const Vector zero = Vector::Zero(e.dof());
+    const double size = ref.mass_matrix(q).cwiseAbs().rowwise().sum().maxCoeff() * max_abs(qdd) +
+                        max_abs(ref.inverse_dynamics(q, qd, zero)) + max_abs(tau);
+    r.add(max_abs(ref.inverse_dynamics(q, qd, qdd) - tau) / std::max(1.0, size), k);
   }
   return r;
 }

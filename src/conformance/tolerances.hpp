@@ -60,19 +60,27 @@ inline double dynamics_tolerance(Quantity quantity, const EngineInfo& info) {
   double bound = 0.0;
   if (engine_class(info) == EngineClass::float32) {
     switch (quantity) {
-      case Quantity::inverse_dynamics: bound = 1e-4; break;  // measured 1.1e-6 (derived): 90x
-      case Quantity::forward_dynamics: bound = 3e-5; break;  // measured 3.3e-7: 90x
-      case Quantity::mass_matrix: bound = 1e-4; break;       // measured 9.4e-7 (derived): 110x
-      case Quantity::bias: bound = 1e-4; break;              // measured 3.6e-6 (derived): 28x, not loosened
+      case Quantity::inverse_dynamics:
+        bound = 1e-4;
+        break;  // measured 1.1e-6 (derived): 90x
+      // backward error (checks.hpp), measured 4.9e-8: 100x
+      case Quantity::forward_dynamics: bound = 5e-6; break;
+      case Quantity::mass_matrix: bound = 1e-4; break;  // measured 9.4e-7 (derived): 110x
+      case Quantity::bias: bound = 1e-4; break;         // measured 3.6e-6 (derived): 28x, not loosened
     }
   } else {
     // Reduced float64 (maximal-coordinate engines offer none of these; one
     // that did would be held to the same round-off).
     switch (quantity) {
-      case Quantity::inverse_dynamics: bound = 3e-13; break;  // measured 2.3e-15 (Bullet, derived): 130x
-      case Quantity::forward_dynamics: bound = 5e-13; break;  // measured 4.1e-15 (MuJoCo): 120x
-      case Quantity::mass_matrix: bound = 2e-13; break;       // measured 1.5e-15 (Bullet, derived): 130x
-      case Quantity::bias: bound = 5e-13; break;              // measured 4.1e-15 (Bullet, derived): 120x
+      case Quantity::inverse_dynamics:
+        bound = 3e-13;
+        break;  // measured 2.3e-15 (Bullet, derived): 130x
+      // backward error (checks.hpp), measured 1.5e-16 (every model, arm3d
+      // and arm4_oblique included; the forward error reached 1.4e-13 on
+      // arm3d through M's condition number): 130x
+      case Quantity::forward_dynamics: bound = 2e-14; break;
+      case Quantity::mass_matrix: bound = 2e-13; break;  // measured 1.5e-15 (Bullet, derived): 130x
+      case Quantity::bias: bound = 5e-13; break;         // measured 4.1e-15 (Bullet, derived): 120x
     }
   }
   return bound * tolerance_scale();
@@ -193,8 +201,8 @@ inline OneStepPlan one_step_plan(const EngineInfo& info) {
 //   check             class             bound   g       mass 2  width 3
 //   inverse dynamics  reduced float64   3e-13   1e-12   1e-12   1e-8
 //                     float32           1e-4    1e-4    1e-3    none
-//   forward dynamics  reduced float64   5e-13   1e-11   1e-12   1e-10
-//                     float32           3e-5    1e-3    1e-4    1e-2
+//   forward dynamics  reduced float64   2e-14   1e-12   1e-12   1e-9
+//                     float32           5e-6    1e-4    1e-3    1e-1
 //   mass matrix       reduced float64   2e-13   n/a     1e-12   1e-9
 //                     float32           1e-4    n/a     1e-3    none
 //   bias              reduced float64   5e-13   1e-12   1e-12   n/a
