@@ -77,7 +77,7 @@ class AnalyticEngine final : public Engine {
       throw Unsupported("analytic:closed covers 2 and 3 links; the arm has " + std::to_string(arm.dof()));
     if (formulation_ == Formulation::handout && arm.dof() != 2)
       throw Unsupported("analytic:handout is the handout's 2-link model; the arm has " +
-                       std::to_string(arm.dof()));
+                        std::to_string(arm.dof()));
     q_ = qd_ = Vector::Zero(arm.dof());
   }
 
