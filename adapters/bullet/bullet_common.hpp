@@ -28,11 +28,15 @@ inline constexpr const char* kPrecision = "float64";
 #endif
 inline constexpr const char* kRigidName = "bullet-rigid";
 
-// "3.24" from btGetVersion() (324).
+// "3.24" from btGetVersion() (324). In Bullet 3.24 btGetVersion is an inline
+// function in LinearMath/btScalar.h returning the macro BT_BULLET_VERSION, and
+// no Bullet library exports a version query (nm -D finds none): the version
+// is the headers' the plugin was compiled against, hence "build".
 inline std::string version() {
   const int v = btGetVersion();
   return std::to_string(v / 100) + "." + std::to_string(v % 100);
 }
+inline constexpr const char* kVersionSource = "build";
 
 inline std::string format(double x) {
   char buf[32];

@@ -1,6 +1,6 @@
 // Engine `bullet` (and `bullet-f32`): the arm as one btMultiBody
 // (Featherstone, reduced coordinates) with a fixed base at the world origin
-// and one revolute link per arm link about z.
+// and one revolute link per arm link, planar or spatial.
 //
 //   variants  euler  Bullet's semi-implicit Euler (default)
 //             rk4    btMultiBody::useRK4Integration(true), classic RK4
@@ -8,6 +8,16 @@
 //                                       (0; Bullet's default is 0.04)
 //             max_coordinate_velocity=V joint rate clamp [rad/s] (1e30;
 //                                       Bullet's default is 100)
+//             gyroscopic_term=on|off    omega x I omega in each link's bias
+//                                       force (on, as Bullet's default;
+//                                       off only to measure what it does)
+//
+// Frames (docs/conventions.md): each Bullet link frame has its origin at the
+// link's centre of mass and is parallel to the world at q = 0
+// (rotParentToThis = identity), so the contract's joint axis k_i, given in
+// link i's frame, is setupRevolute's jointAxis ("in my frame") as it stands.
+// Bullet turns the child by +q about that axis (its cached parent-to-child
+// rotation is Rot(k_i, -q)), which is the contract's sign for any axis.
 //
 // Every setting that changes the physics is set explicitly and listed in
 // EngineInfo::settings against Bullet's default (docs: engine-notes, Bullet).
@@ -15,8 +25,10 @@
 // Forward dynamics is Bullet's own articulated-body algorithm
 // (computeAccelerationsArticulatedBodyAlgorithmMultiDof) called without
 // stepping; inverse dynamics, the mass matrix and the bias are derived from it
-// exactly (n + 1 solves). Energy is read from Bullet's link states. None of
-// the queries disturbs the stepping state: joint positions and rates are
+// exactly (n + 1 solves). Energy is read from Bullet's link states. The tip
+// is Bullet's own: localPosToWorld on the last link, and the Jacobian from
+// fillConstraintJacobianMultiDof (Bullet's contact Jacobian at a point). None
+// of the queries disturbs the stepping state: joint positions and rates are
 // saved and restored, and applied forces cleared.
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -62,14 +74,18 @@ class MultiBodyEngine final : public Engine {
  public:
   MultiBodyEngine(const Arm& arm, const EngineConfig& config)
       : Engine(arm, config), variant_(config.variant) {
-    require_planar(arm, "bullet (this adapter version)");
     if (variant_ != "euler" && variant_ != "rk4")
       throw InputError(std::string(kMultiBodyName) + ": unknown variant '" + variant_ +
                        "' (use euler or rk4)");
     OptionReader options(kMultiBodyName, config.options);
     link_damping_ = options.number("link_damping", 0.0);
     max_velocity_ = options.number("max_coordinate_velocity", kLargeVelocity);
+    const std::string gyro = options.text("gyroscopic_term", "on");
     options.finish();
+    if (gyro != "on" && gyro != "off")
+      throw InputError(std::string(kMultiBodyName) + ": option gyroscopic_term='" + gyro +
+                       "' (use on or off)");
+    gyro_term_ = gyro == "on";
     if (!(link_damping_ >= 0.0))
       throw InputError(std::string(kMultiBodyName) + ": option link_damping must be >= 0");
     if (!(max_velocity_ > 0.0))
@@ -83,6 +99,7 @@ class MultiBodyEngine final : public Engine {
     i.variant = variant_;
     i.library = "Bullet btMultiBody";
     i.version = version();
+    i.version_source = kVersionSource;
     i.precision = kPrecision;
     i.coordinates = "reduced";
     const bool rk4 = variant_ == "rk4";
@@ -105,9 +122,15 @@ class MultiBodyEngine final : public Engine {
          "btMultiBody::setAngularDamping, " + damping_note},
         {"max_coordinate_velocity", format(max_velocity_), format(kBulletMaxCoordinateVel),
          "[rad/s] joint rates are clamped to it after every velocity update"},
-        {"gyroscopic_term", "on", "on",
-         "setUseGyroTerm: omega x I omega in each link's wrench; zero for this planar arm (omega along a "
-         "principal axis)"},
+        {"gyroscopic_term", gyro_term_ ? "on" : "off", "on",
+         "setUseGyroTerm (option gyroscopic_term): omega x I omega in each link's bias force. Zero on a "
+         "planar arm (omega along a principal axis); part of the dynamics of a spatial arm: off, arm3d's "
+         "accelerations are off by up to 2.35 rad/s^2 (2.8e-4 of the largest) at random states, and a 10 s "
+         "zero-gravity spin loses 1.6e-2 of its angular momentum about z_1 at any dt while its energy stays "
+         "conserved (tests/engines/bullet/gyroscopic_test.cpp)"},
+        {"joint_axes", "k_i in the child link frame (setupRevolute jointAxis), rotParentToThis identity",
+         "no default (setupRevolute argument)",
+         "the contract's frames: link frames parallel to the world at q = 0"},
         {"steps_per_call", "1 internal step of exactly dt (stepSimulation(dt, 0), counted every call)",
          "stepSimulation(dt): maxSubSteps 1, fixedTimeStep 1/60 s",
          "with the defaults, 1000 calls of 1e-3 s take 60 steps of 1/60 s"},
@@ -146,7 +169,13 @@ class MultiBodyEngine final : public Engine {
                 "from Bullet's link states: compTreeLinkVelocities (COM velocity, angular velocity) and "
                 "localPosToWorld (COM positions)"};
     c.joint_separation = {Support::none, "reduced coordinates: joints cannot separate"};
-    c.tip_position = c.tip_jacobian = {Support::none, "not built yet for ABI 3 in this adapter"};
+    c.tip_position = {
+        Support::native,
+        "btMultiBody::localPosToWorld(last link, (a_N/2, 0, 0)) at q (the link frame's origin is "
+        "its centre of mass)"};
+    c.tip_jacobian = {Support::native,
+                      "btMultiBody::fillConstraintJacobianMultiDof at the tip on the last link, one call per "
+                      "world row (unit linear normal for rows 1-3, unit angular normal for rows 4-6)"};
     return c;
   }
 
@@ -220,6 +249,31 @@ class MultiBodyEngine final : public Engine {
     return e;
   }
 
+  Eigen::Vector3d do_tip_position(const Vector& q) override {
+    const PosedAt posed(*this, q);
+    const btVector3 p = tip();
+    return {double(p.x()), double(p.y()), double(p.z())};
+  }
+
+  Matrix do_tip_jacobian(const Vector& q) override {
+    btMultiBody& body = *w_.body;
+    const PosedAt posed(*this, q);
+    const btVector3 p = tip();
+    const int columns = 6 + body.getNumDofs();  // 6 base entries (fixed base: unused), then the joints
+    jacobian_row_.resize(columns);
+    Matrix J(6, dof());
+    for (int r = 0; r < 6; ++r) {
+      btVector3 unit(0, 0, 0);
+      unit[r % 3] = 1;
+      const btVector3 zero(0, 0, 0);
+      // Row r of J is unit . (v_tip, omega_N): linear rows first.
+      body.fillConstraintJacobianMultiDof(dof() - 1, p, r < 3 ? zero : unit, r < 3 ? unit : zero,
+                                          &jacobian_row_[0], scratch_r_, scratch_v_, scratch_m_);
+      for (int j = 0; j < dof(); ++j) J(r, j) = double(jacobian_row_[6 + j]);
+    }
+    return J;
+  }
+
  private:
   Matrix identity() const { return Matrix::Identity(dof(), dof()); }
 
@@ -239,7 +293,6 @@ class MultiBodyEngine final : public Engine {
                                             /*canSleep=*/false);
     w_.body->setBasePos(btVector3(0, 0, 0));
     w_.body->setWorldToBaseRot(btQuaternion(0, 0, 0, 1));
-    const btVector3 z(0, 0, 1);
     for (int i = 0; i < n; ++i) {
       const Link& l = arm().links[i];
       // Base: its origin is joint 1. Link i-1: its COM is a_{i-1}/2 before joint i.
@@ -247,14 +300,15 @@ class MultiBodyEngine final : public Engine {
                                           0);
       const btVector3 pivot_to_com(btScalar(0.5 * l.length), 0, 0);
       const btVector3 inertia(btScalar(l.ixx()), btScalar(l.iyy()), btScalar(l.izz()));
-      w_.body->setupRevolute(i, btScalar(l.mass), inertia, i - 1, btQuaternion(0, 0, 0, 1), z,
+      // Link frames are parallel to the world at q = 0: k_i reads the same in the child frame.
+      w_.body->setupRevolute(i, btScalar(l.mass), inertia, i - 1, btQuaternion(0, 0, 0, 1), to_bt(l.axis),
                              parent_com_to_pivot, pivot_to_com, /*disableParentCollision=*/true);
     }
     w_.body->finalizeMultiDof();
     w_.body->setLinearDamping(btScalar(link_damping_));
     w_.body->setAngularDamping(btScalar(link_damping_));
     w_.body->setMaxCoordinateVelocity(btScalar(max_velocity_));
-    w_.body->setUseGyroTerm(true);
+    w_.body->setUseGyroTerm(gyro_term_);
     w_.body->useRK4Integration(variant_ == "rk4");
     w_.body->setCanSleep(false);
     w_.body->setHasSelfCollision(false);
@@ -264,6 +318,29 @@ class MultiBodyEngine final : public Engine {
 
   static void count_tick(btDynamicsWorld* world, btScalar) {
     ++static_cast<MultiBodyEngine*>(world->getWorldUserInfo())->ticks_;
+  }
+
+  // The joints set to q for one query (rates zero); the stepping state comes
+  // back when it goes out of scope. setJointPos refreshes Bullet's cached
+  // parent-to-child rotations and offsets, which localPosToWorld and the
+  // Jacobian read.
+  class PosedAt {
+   public:
+    PosedAt(MultiBodyEngine& e, const Vector& q) : e_(e), q_(e.do_q()), qd_(e.do_qd()) {
+      e_.do_set_state(q, Vector::Zero(e_.dof()));
+    }
+    ~PosedAt() { e_.do_set_state(q_, qd_); }
+    PosedAt(const PosedAt&) = delete;
+    PosedAt& operator=(const PosedAt&) = delete;
+
+   private:
+    MultiBodyEngine& e_;
+    Vector q_, qd_;
+  };
+
+  // The far end of the last link's centre line, world frame [m].
+  btVector3 tip() const {
+    return w_.body->localPosToWorld(dof() - 1, btVector3(btScalar(0.5 * arm().links.back().length), 0, 0));
   }
 
   // Bullet's ABA at (q, qd) for joint torques tau, with gravity (as the world
@@ -302,11 +379,13 @@ class MultiBodyEngine final : public Engine {
   std::string variant_;
   double link_damping_ = 0.0;
   double max_velocity_ = kLargeVelocity;
+  bool gyro_term_ = true;
   MultiBodyWorld w_;
   long ticks_ = 0;  // internal steps taken, counted by the world's tick callback
   btAlignedObjectArray<btScalar> scratch_r_;
   btAlignedObjectArray<btVector3> scratch_v_;
   btAlignedObjectArray<btMatrix3x3> scratch_m_;
+  btAlignedObjectArray<btScalar> jacobian_row_;  // fillConstraintJacobianMultiDof output
 };
 
 }  // namespace

@@ -5,19 +5,38 @@
 //   variant  sequential-impulse (the only one)
 //   options  iterations=N  solver iterations (Bullet's default 10)
 //            erp=E         joint error reduction, Baumgarte (Bullet's default 0.2)
+//            gyroscopic=implicit_body|implicit_world|explicit|none
+//                          the btRigidBody gyroscopic flag (Bullet's default
+//                          implicit_body; the others only to measure it)
 //
-// Link i is a body with its origin at its centre of mass. Joint i is a
-// btHingeAccumulatedAngleConstraint with body A = link i and body B = link
-// i-1 (a static body at the origin for joint 1), both frames aligned with
-// their links: then the hinge angle is q_i with the contract's sign
-// (counter-clockwise about +z, link i relative to link i-1), and the
-// accumulated angle keeps counting past +-pi.
+// Link i is a body with its origin at its centre of mass and its axes along
+// the link's (the contract's link frame, R_i), so its principal inertia is
+// the cuboid's (Ixx, Iyy, Izz). Joint i is a btHingeAccumulatedAngleConstraint
+// with body A = link i and body B = link i-1 (a static body at the origin for
+// joint 1). Both hinge frames have the same rotation H_i, whose z column is
+// the joint axis k_i (identity for k_i = z): frame A sits at the pivot
+// (-a_i/2, 0, 0) in the child, frame B at (a_{i-1}/2, 0, 0) in the parent
+// (the origin for the base). The frames coincide at q = 0, and Bullet's hinge
+// angle is frame A's turn relative to frame B about their z, so it is q_i with
+// the contract's sign for any axis (tests/engines/bullet/quirks_test.cpp pins
+// it), and the accumulated angle keeps counting past +-pi.
+//
+// Joint rates are the relative angular velocity of child and parent projected
+// on the hinge axis as body A holds it (z_i = R_i k_i); torques are applied as
+// +tau_i z_i on the child and -tau_i z_i on the parent.
+//
+// Tip queries pose a second, never-stepped copy of the bodies and hinges at q
+// (the same joint-to-body map as set_state) and read them back from Bullet:
+// the tip from the last body's transform, the Jacobian from the hinges' world
+// pivots and axes (contract formula), so the stepping state is never touched.
 //
 // No collision shapes take part: every body has a btEmptyShape and the
 // collision filter group and mask 0.
 #include <BulletCollision/CollisionShapes/btEmptyShape.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,9 +47,25 @@ namespace crossdyn::bullet {
 namespace {
 
 using Vector = Eigen::VectorXd;
+using Matrix = Eigen::MatrixXd;
 
 constexpr int kBulletIterations = 10;  // btContactSolverInfo
 constexpr double kBulletErp = 0.2;     // btContactSolverInfo::m_erp
+
+// The btRigidBody gyroscopic flags (btRigidBody.h), by option name.
+struct GyroscopicMode {
+  const char* option;
+  int flags;
+  const char* flag_name;
+};
+constexpr GyroscopicMode kGyroscopicModes[] = {
+    {"implicit_body", BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY, "BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY"},
+    {"implicit_world", BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD,
+     "BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD"},
+    {"explicit", BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT, "BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT"},
+    {"none", 0, "0 (no gyroscopic term)"},
+};
+constexpr int kBulletGyroscopicMode = 0;  // btRigidBody's constructor sets IMPLICIT_BODY
 
 // The Bullet objects, built in this order and destroyed in the reverse one,
 // after the constraints and bodies are taken out of the world.
@@ -54,23 +89,56 @@ struct RigidWorld {
     for (auto& b : links) world->removeRigidBody(b.get());
     if (base) world->removeRigidBody(base.get());
   }
+
+  // Hinge i's pivot and axis in the world, as body A (the child) holds them.
+  btVector3 pivot(int i) const {
+    const btHingeConstraint& h = *hinges[i];
+    return h.getRigidBodyA().getCenterOfMassTransform() * h.getAFrame().getOrigin();
+  }
+  btVector3 axis(int i) const {
+    const btHingeConstraint& h = *hinges[i];
+    return h.getRigidBodyA().getCenterOfMassTransform().getBasis() * h.getAFrame().getBasis().getColumn(2);
+  }
 };
+
+// A rotation whose z column is the unit axis k: the hinge frames' basis H.
+// Identity for k = +z, so a planar arm is built exactly as before spatial
+// arms; otherwise x is the world axis least aligned with k, made orthogonal
+// to it, and y = k x x (right-handed).
+btMatrix3x3 hinge_basis(const btVector3& k) {
+  if (k == btVector3(0, 0, 1)) return btMatrix3x3::getIdentity();
+  int least = 0;
+  for (int c = 1; c < 3; ++c)
+    if (std::abs(k[c]) < std::abs(k[least])) least = c;
+  btVector3 x(0, 0, 0);
+  x[least] = 1;
+  x = (x - k * k.dot(x)).normalized();
+  const btVector3 y = k.cross(x);
+  return btMatrix3x3(x.x(), y.x(), k.x(), x.y(), y.y(), k.y(), x.z(), y.z(), k.z());
+}
 
 class RigidEngine final : public Engine {
  public:
   RigidEngine(const Arm& arm, const EngineConfig& config) : Engine(arm, config), variant_(config.variant) {
-    require_planar(arm, "bullet-rigid (this adapter version)");
     if (variant_ != "sequential-impulse")
       throw InputError(std::string(kRigidName) + ": unknown variant '" + variant_ +
                        "' (use sequential-impulse)");
     OptionReader options(kRigidName, config.options);
     iterations_ = options.integer("iterations", kBulletIterations);
     erp_ = options.number("erp", kBulletErp);
+    const std::string gyro = options.text("gyroscopic", kGyroscopicModes[kBulletGyroscopicMode].option);
     options.finish();
     if (iterations_ < 1) throw InputError(std::string(kRigidName) + ": option iterations must be >= 1");
     if (!(erp_ >= 0.0 && erp_ <= 1.0))
       throw InputError(std::string(kRigidName) + ": option erp must be in [0, 1]");
-    build();
+    gyro_ = -1;
+    for (int m = 0; m < int(std::size(kGyroscopicModes)); ++m)
+      if (gyro == kGyroscopicModes[m].option) gyro_ = m;
+    if (gyro_ < 0)
+      throw InputError(std::string(kRigidName) + ": option gyroscopic='" + gyro +
+                       "' (use implicit_body, implicit_world, explicit or none)");
+    build(w_);
+    build(probe_);
   }
 
   EngineInfo info() const override {
@@ -79,6 +147,7 @@ class RigidEngine final : public Engine {
     i.variant = variant_;
     i.library = "Bullet btRigidBody";
     i.version = version();
+    i.version_source = kVersionSource;
     i.precision = kPrecision;
     i.coordinates = "maximal";
     i.integrator = "semi-implicit Euler with velocity-level sequential-impulse joint constraints";
@@ -106,8 +175,23 @@ class RigidEngine final : public Engine {
         {"least_squares_residual_threshold", format(s.m_leastSquaresResidualThreshold),
          format(bullet.m_leastSquaresResidualThreshold), "0: every iteration runs"},
         {"hinge_erp_cfm", "solver's (no per-hinge setParam)", "solver's", ""},
-        {"gyroscopic", "BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY", "BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY",
-         "btRigidBody flags; zero effect for rotation about a principal axis (this planar arm)"},
+        {"hinge_frames",
+         "both frames' z along k_i (rotation H_i, identity for z), pivots (-a_i/2, 0, 0) in the child and "
+         "(a_{i-1}/2, 0, 0) in the parent, coincident at q = 0",
+         "no default (btHingeConstraint constructor arguments)",
+         "hinge angle = q_i with the contract's sign"},
+        {"gyroscopic", kGyroscopicModes[gyro_].flag_name, kGyroscopicModes[kBulletGyroscopicMode].flag_name,
+         "btRigidBody flags (option gyroscopic), on by default: Bullet's solver adds each body's omega x I "
+         "omega impulse, implicit in the body frame with one Newton step. Zero on a planar arm (omega along "
+         "a "
+         "principal axis); on a spatial arm it is part of the dynamics: arm3d's 10 s zero-gravity spin keeps "
+         "its energy to 1.7e-3 and its angular momentum about z_1 to 1.0e-3 of |L| at dt 1e-3 (1.7e-4 and "
+         "7.9e-5 at 1e-4: first order); with none the energy keeps better (6.1e-5) but 1.5e-2 of the "
+         "momentum "
+         "is lost at any dt; implicit_world and explicit do as well as the default "
+         "(tests/engines/bullet/gyroscopic_test.cpp)"},
+        {"max_gyroscopic_force", format(s.m_maxGyroscopicForce), format(bullet.m_maxGyroscopicForce),
+         "[N m] clamp of the explicit gyroscopic torque (the explicit flag only)"},
         {"linear_damping", format(b.getLinearDamping()), "0", "btRigidBody::setDamping"},
         {"angular_damping", format(b.getAngularDamping()), "0", "btRigidBody::setDamping"},
         {"additional_damping", "off", "off", "btRigidBodyConstructionInfo::m_additionalDamping"},
@@ -120,7 +204,8 @@ class RigidEngine final : public Engine {
         {"gravity", format_vector(arm().gravity) + " m/s^2", "(0, -10, 0) m/s^2",
          "btDynamicsWorld::setGravity"},
         {"joint_damping",
-         arm().has_damping() ? "torque pair -d qd on links i and i-1 before each step" : "none (d = 0)",
+         arm().has_damping() ? "torque pair -d qd about z_i on links i and i-1 before each step"
+                             : "none (d = 0)",
          "none", ""},
         {"collisions", "none (btEmptyShape, filter group and mask 0)",
          "every body pair with overlapping shapes", ""},
@@ -140,43 +225,29 @@ class RigidEngine final : public Engine {
                 "included)"};
     c.joint_separation = {Support::native,
                           "largest distance between the two bodies' world copies of a hinge anchor [m]"};
-    c.tip_position = c.tip_jacobian = {Support::none, "not built yet for ABI 3 in this adapter"};
+    c.tip_position = {Support::derived,
+                      "a second copy of the bodies posed at q (set_state's joint-to-body map), then the last "
+                      "body's Bullet transform applied to (a_N/2, 0, 0)"};
+    c.tip_jacobian = {Support::derived,
+                      "the bodies posed at q; column j = (z_j x (p_tip - p_j), z_j) from hinge j's world "
+                      "pivot p_j and axis z_j as Bullet holds them in body A (transform x frame A)"};
     return c;
   }
 
  protected:
-  // Poses the bodies from joint coordinates, base to tip.
-  void do_set_state(const Vector& q, const Vector& qd) override {
-    btVector3 joint(0, 0, 0), joint_vel(0, 0, 0);  // joint i in the world
-    double phi = 0.0, omega = 0.0;                 // link i's angle and rate [rad, rad/s]
-    for (int i = 0; i < dof(); ++i) {
-      const double a = arm().links[i].length;
-      phi += q[i];
-      omega += qd[i];
-      const btVector3 along(btScalar(std::cos(phi)), btScalar(std::sin(phi)), 0);
-      const btVector3 w(0, 0, btScalar(omega));
-      const btVector3 com = joint + along * btScalar(0.5 * a);
-      btRigidBody& b = *w_.links[i];
-      b.setCenterOfMassTransform(btTransform(btQuaternion(btVector3(0, 0, 1), btScalar(phi)), com));
-      b.setLinearVelocity(joint_vel + w.cross(along * btScalar(0.5 * a)));
-      b.setAngularVelocity(w);
-      b.clearForces();
-      w_.hinges[i]->setAccumulatedHingeAngle(btScalar(q[i]));
-      joint_vel += w.cross(along * btScalar(a));
-      joint += along * btScalar(a);
-    }
-  }
+  void do_set_state(const Vector& q, const Vector& qd) override { pose(w_, q, qd); }
   Vector do_q() const override {
     Vector q(dof());
     for (int i = 0; i < dof(); ++i) q[i] = double(w_.hinges[i]->getAccumulatedHingeAngle());
     return q;
   }
+  // Relative angular velocity of child and parent about the hinge axis.
   Vector do_qd() const override {
     Vector qd(dof());
-    double parent = 0.0;
+    btVector3 parent(0, 0, 0);  // the base is static
     for (int i = 0; i < dof(); ++i) {
-      const double w = double(w_.links[i]->getAngularVelocity().z());
-      qd[i] = w - parent;
+      const btVector3& w = w_.links[i]->getAngularVelocity();
+      qd[i] = double((w - parent).dot(w_.axis(i)));
       parent = w;
     }
     return qd;
@@ -184,11 +255,10 @@ class RigidEngine final : public Engine {
 
   void do_step(const Vector& tau) override {
     const Vector qd = do_qd();
-    const btVector3 z(0, 0, 1);
     for (int i = 0; i < dof(); ++i) {
-      const btScalar t = btScalar(tau[i] - arm().links[i].damping * qd[i]);
-      w_.links[i]->applyTorque(z * t);                  // on link i ...
-      if (i > 0) w_.links[i - 1]->applyTorque(z * -t);  // ... from link i-1
+      const btVector3 torque = w_.axis(i) * btScalar(tau[i] - arm().links[i].damping * qd[i]);
+      w_.links[i]->applyTorque(torque);                  // on link i ...
+      if (i > 0) w_.links[i - 1]->applyTorque(-torque);  // ... from link i-1
     }
     const long before = ticks_;
     const int steps = w_.world->stepSimulation(btScalar(dt()), 0);  // one internal step of exactly dt
@@ -225,18 +295,70 @@ class RigidEngine final : public Engine {
     return worst;
   }
 
+  Eigen::Vector3d do_tip_position(const Vector& q) override {
+    pose(probe_, q, Vector::Zero(dof()));
+    return to_eigen(tip(probe_));
+  }
+
+  Matrix do_tip_jacobian(const Vector& q) override {
+    pose(probe_, q, Vector::Zero(dof()));
+    const btVector3 p = tip(probe_);
+    Matrix J(6, dof());
+    for (int j = 0; j < dof(); ++j) {
+      const btVector3 z = probe_.axis(j);
+      J.col(j).head<3>() = to_eigen(z.cross(p - probe_.pivot(j)));
+      J.col(j).tail<3>() = to_eigen(z);
+    }
+    return J;
+  }
+
  private:
-  void build() {
+  static Eigen::Vector3d to_eigen(const btVector3& v) {
+    return {double(v.x()), double(v.y()), double(v.z())};
+  }
+
+  // The far end of the last link's centre line, from the last body's pose [m].
+  btVector3 tip(const RigidWorld& w) const {
+    return w.links.back()->getCenterOfMassTransform() *
+           btVector3(btScalar(0.5 * arm().links.back().length), 0, 0);
+  }
+
+  // Poses the bodies of `w` from joint coordinates, base to tip, per the
+  // contract: R_i = R_{i-1} Rot(k_i, q_i), c_i = p_i + R_i (a_i/2, 0, 0),
+  // omega_i = omega_{i-1} + z_i qd_i, v_ci = v_pi + omega_i x (c_i - p_i).
+  void pose(RigidWorld& w, const Vector& q, const Vector& qd) const {
+    btQuaternion rotation(0, 0, 0, 1);                             // R_i
+    btVector3 joint(0, 0, 0), joint_vel(0, 0, 0), omega(0, 0, 0);  // p_i, its velocity, omega_i
+    for (int i = 0; i < dof(); ++i) {
+      const Link& l = arm().links[i];
+      const btVector3 k = to_bt(l.axis);
+      rotation = rotation * btQuaternion(k, btScalar(q[i]));
+      const btMatrix3x3 basis(rotation);
+      omega += (basis * k) * btScalar(qd[i]);
+      const btVector3 half = basis * btVector3(btScalar(0.5 * l.length), 0, 0);  // c_i - p_i
+      const btVector3 full = basis * btVector3(btScalar(l.length), 0, 0);        // p_{i+1} - p_i
+      btRigidBody& b = *w.links[i];
+      b.setCenterOfMassTransform(btTransform(rotation, joint + half));
+      b.setLinearVelocity(joint_vel + omega.cross(half));
+      b.setAngularVelocity(omega);
+      b.clearForces();
+      w.hinges[i]->setAccumulatedHingeAngle(btScalar(q[i]));
+      joint_vel += omega.cross(full);
+      joint += full;
+    }
+  }
+
+  void build(RigidWorld& w) {
     const int n = dof();
-    w_.collision_config = std::make_unique<btDefaultCollisionConfiguration>();
-    w_.dispatcher = std::make_unique<btCollisionDispatcher>(w_.collision_config.get());
-    w_.broadphase = std::make_unique<btDbvtBroadphase>();
-    w_.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
-    w_.world = std::make_unique<btDiscreteDynamicsWorld>(w_.dispatcher.get(), w_.broadphase.get(),
-                                                         w_.solver.get(), w_.collision_config.get());
-    w_.world->setGravity(to_bt(arm().gravity));
-    w_.world->setInternalTickCallback(&RigidEngine::count_tick, this);
-    btContactSolverInfo& s = w_.world->getSolverInfo();
+    w.collision_config = std::make_unique<btDefaultCollisionConfiguration>();
+    w.dispatcher = std::make_unique<btCollisionDispatcher>(w.collision_config.get());
+    w.broadphase = std::make_unique<btDbvtBroadphase>();
+    w.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+    w.world = std::make_unique<btDiscreteDynamicsWorld>(w.dispatcher.get(), w.broadphase.get(),
+                                                        w.solver.get(), w.collision_config.get());
+    w.world->setGravity(to_bt(arm().gravity));
+    w.world->setInternalTickCallback(&RigidEngine::count_tick, this);
+    btContactSolverInfo& s = w.world->getSolverInfo();
     const btContactSolverInfo bullet;
     s.m_numIterations = iterations_;
     s.m_erp = btScalar(erp_);
@@ -247,20 +369,21 @@ class RigidEngine final : public Engine {
     s.m_warmstartingFactor = bullet.m_warmstartingFactor;
     s.m_solverMode = bullet.m_solverMode;
     s.m_leastSquaresResidualThreshold = bullet.m_leastSquaresResidualThreshold;
+    s.m_maxGyroscopicForce = bullet.m_maxGyroscopicForce;
 
     const int group = 0, mask = 0;  // collides with nothing
-    w_.shape = std::make_unique<btEmptyShape>();
+    w.shape = std::make_unique<btEmptyShape>();
     {
-      btRigidBody::btRigidBodyConstructionInfo ci(0, nullptr, w_.shape.get(), btVector3(0, 0, 0));
-      w_.base = std::make_unique<btRigidBody>(ci);
-      w_.base->setCenterOfMassTransform(btTransform::getIdentity());
-      w_.world->addRigidBody(w_.base.get(), group, mask);
+      btRigidBody::btRigidBodyConstructionInfo ci(0, nullptr, w.shape.get(), btVector3(0, 0, 0));
+      w.base = std::make_unique<btRigidBody>(ci);
+      w.base->setCenterOfMassTransform(btTransform::getIdentity());
+      w.world->addRigidBody(w.base.get(), group, mask);
     }
     double x = 0.0;  // joint i at q = 0
     for (int i = 0; i < n; ++i) {
       const Link& l = arm().links[i];
       btRigidBody::btRigidBodyConstructionInfo ci(
-          btScalar(l.mass), nullptr, w_.shape.get(),
+          btScalar(l.mass), nullptr, w.shape.get(),
           btVector3(btScalar(l.ixx()), btScalar(l.iyy()), btScalar(l.izz())));
       ci.m_linearDamping = 0;
       ci.m_angularDamping = 0;
@@ -268,28 +391,28 @@ class RigidEngine final : public Engine {
       ci.m_startWorldTransform =
           btTransform(btQuaternion(0, 0, 0, 1), btVector3(btScalar(x + 0.5 * l.length), 0, 0));
       auto body = std::make_unique<btRigidBody>(ci);
-      body->setFlags(BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+      body->setFlags(kGyroscopicModes[gyro_].flags);
       body->setActivationState(DISABLE_DEACTIVATION);
-      w_.world->addRigidBody(body.get(), group, mask);
+      w.world->addRigidBody(body.get(), group, mask);
       body->setGravity(to_bt(arm().gravity));
       body->setDamping(0, 0);
-      w_.links.push_back(std::move(body));
+      w.links.push_back(std::move(body));
       x += l.length;
     }
     for (int i = 0; i < n; ++i) {
-      btRigidBody& child = *w_.links[i];
-      btRigidBody& parent = i == 0 ? *w_.base : *w_.links[i - 1];
-      const btTransform in_child(btQuaternion(0, 0, 0, 1),
-                                 btVector3(btScalar(-0.5 * arm().links[i].length), 0, 0));
+      btRigidBody& child = *w.links[i];
+      btRigidBody& parent = i == 0 ? *w.base : *w.links[i - 1];
+      // The same rotation in both bodies: their frames coincide at q = 0.
+      const btMatrix3x3 h = hinge_basis(to_bt(arm().links[i].axis));
+      const btTransform in_child(h, btVector3(btScalar(-0.5 * arm().links[i].length), 0, 0));
       const btTransform in_parent(
-          btQuaternion(0, 0, 0, 1),
-          btVector3(i == 0 ? btScalar(0) : btScalar(0.5 * arm().links[i - 1].length), 0, 0));
+          h, btVector3(i == 0 ? btScalar(0) : btScalar(0.5 * arm().links[i - 1].length), 0, 0));
       auto hinge = std::make_unique<btHingeAccumulatedAngleConstraint>(child, parent, in_child, in_parent,
                                                                        /*useReferenceFrameA=*/false);
-      w_.world->addConstraint(hinge.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
-      w_.hinges.push_back(std::move(hinge));
+      w.world->addConstraint(hinge.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
+      w.hinges.push_back(std::move(hinge));
     }
-    do_set_state(Vector::Zero(n), Vector::Zero(n));
+    pose(w, Vector::Zero(n), Vector::Zero(n));
   }
 
   static void count_tick(btDynamicsWorld* world, btScalar) {
@@ -299,7 +422,9 @@ class RigidEngine final : public Engine {
   std::string variant_;
   int iterations_ = kBulletIterations;
   double erp_ = kBulletErp;
-  RigidWorld w_;
+  int gyro_ = kBulletGyroscopicMode;  // index into kGyroscopicModes
+  RigidWorld w_;                      // the arm that steps
+  RigidWorld probe_;                  // posed for tip queries, never stepped
   long ticks_ = 0;
 };
 

@@ -4,7 +4,8 @@
 #                          so the float and float64 plugins can both load)
 #  crossdyn-bullet-quirks  Bullet's own defaults, linked against the float64
 #                          Bullet directly (never loads a plugin)
-add_executable(crossdyn-bullet-tests engine_test.cpp rigid_test.cpp)
+add_executable(crossdyn-bullet-tests engine_test.cpp rigid_test.cpp multibody_spatial_test.cpp
+                                     tip_test.cpp rigid_spatial_test.cpp gyroscopic_test.cpp)
 target_include_directories(crossdyn-bullet-tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(crossdyn-bullet-tests PRIVATE GTest::gtest_main crossdyn_core crossdyn_warnings)
 target_compile_definitions(crossdyn-bullet-tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE})
