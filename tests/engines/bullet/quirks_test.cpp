@@ -114,6 +114,29 @@ TEST(BulletQuirks, HingeAngleIsBodyARelativeToBodyBNegated) {
   EXPECT_NEAR(hinge.getHingeAngle(), 0.3, 1e-15);
 }
 
+// What bullet-rigid relies on for spatial arms: with the same rotation H in
+// both hinge frames (z column along the joint axis k), the hinge angle is
+// zero where the frames coincide and +theta when body A is turned by +theta
+// about k relative to body B, for an oblique k too; and it stays a
+// projection about k when B is also turned about another axis.
+TEST(BulletQuirks, HingeAngleAboutAnObliqueAxisIsAsTurnRelativeToB) {
+  btEmptyShape shape;
+  btRigidBody a(btRigidBody::btRigidBodyConstructionInfo(1, nullptr, &shape, btVector3(1, 1, 1)));
+  btRigidBody b(btRigidBody::btRigidBodyConstructionInfo(1, nullptr, &shape, btVector3(1, 1, 1)));
+  const btVector3 k = btVector3(0.48, 0.6, 0.64);                      // unit (arm4_oblique's joint 2)
+  const btVector3 xo = (btVector3(1, 0, 0) - k * k.x()).normalized();  // any x orthogonal to k
+  const btVector3 y = k.cross(xo);
+  const btMatrix3x3 h(xo.x(), y.x(), k.x(), xo.y(), y.y(), k.y(), xo.z(), y.z(), k.z());
+  btHingeConstraint hinge(a, b, btTransform(h), btTransform(h));
+  EXPECT_NEAR(hinge.getHingeAngle(), 0.0, 1e-15);
+  const btQuaternion parent(btVector3(1, 0, 0), 0.4);  // B turned about another axis
+  b.setCenterOfMassTransform(btTransform(parent));
+  a.setCenterOfMassTransform(btTransform(parent * btQuaternion(k, 0.7)));
+  EXPECT_NEAR(hinge.getHingeAngle(), 0.7, 1e-15);
+  a.setCenterOfMassTransform(btTransform(parent * btQuaternion(k, -2.5)));
+  EXPECT_NEAR(hinge.getHingeAngle(), -2.5, 1e-15);
+}
+
 TEST(BulletQuirks, RigidBodyDefaults) {
   btEmptyShape shape;
   btRigidBody::btRigidBodyConstructionInfo ci(1, nullptr, &shape, btVector3(1, 1, 1));
@@ -129,6 +152,7 @@ TEST(BulletQuirks, RigidBodyDefaults) {
   EXPECT_DOUBLE_EQ(info.m_erp, 0.2);
   EXPECT_EQ(info.m_globalCfm, 0.0);
   EXPECT_TRUE(info.m_splitImpulse);
+  EXPECT_DOUBLE_EQ(info.m_maxGyroscopicForce, 100.0);  // the explicit flag's clamp [N m]
 }
 
 }  // namespace

@@ -82,6 +82,21 @@ TEST_F(BulletRigidSpatial, TorquesActAboutTheJointAxesWithTheContractsSigns) {
   }
 }
 
+TEST_F(BulletRigidSpatial, SettingsAndVersionAreAudited) {
+  const EngineInfo info = make_engine("bullet-rigid", model_arm("arm3d"))->info();
+  EXPECT_EQ(info.version_source, "build") << "btGetVersion is inline in 3.24's headers";
+  const Setting* gyro = find_setting(info, "gyroscopic");
+  ASSERT_NE(gyro, nullptr);
+  EXPECT_EQ(gyro->value, "BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY");
+  EXPECT_FALSE(gyro->overridden()) << "Bullet's default flag is kept";
+  EXPECT_NE(find_setting(info, "hinge_frames"), nullptr);
+  EXPECT_NE(find_setting(info, "max_gyroscopic_force"), nullptr);
+  const EngineInfo none =
+      make_engine("bullet-rigid", model_arm("arm3d"), 1e-3, {{"gyroscopic", "none"}})->info();
+  EXPECT_TRUE(find_setting(none, "gyroscopic")->overridden());
+  EXPECT_THROW(make_engine("bullet-rigid", model_arm("arm3d"), 1e-3, {{"gyroscopic", "on"}}), InputError);
+}
+
 // First-order convergence to the analytic trajectory (RKF78 over
 // Newton–Euler) over 0.5 s from the reference state, errors sampled every
 // 4 ms, at dt 4e-3 .. 5e-4; the order is the least-squares slope of
