@@ -1,11 +1,13 @@
 // Engines `bullet` and `bullet-f32` (btMultiBody) on spatial arms, against
-// the analytic recursive Newton–Euler and the contract's cross-checked
-// torque, through the plugins as the harness loads them.
+// the analytic recursive Newton–Euler, the spatial Lagrangian, the analytic
+// adapter's trajectories and the contract's cross-checked torque, through
+// the plugins as the harness loads them.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
+#include "analytic/lagrangian.hpp"
 #include "spatial_support.hpp"
 #include "support/random_arm.hpp"
 
@@ -65,15 +67,16 @@ TEST(BulletF32Spatial, ContractTorqueOnArm3dToSinglePrecision) {
 }
 
 // Forward dynamics (native ABA), and inverse dynamics, mass matrix and bias
-// (derived) against Newton–Euler at random states, relative to the largest
-// entry of the reference.
-TEST_F(BulletSpatial, DynamicsMatchNewtonEuler) {
+// (derived) against Newton–Euler and the spatial Lagrangian at random
+// states, relative to the largest entry of the reference.
+TEST_F(BulletSpatial, DynamicsMatchNewtonEulerAndTheLagrangian) {
   for (const std::string variant : {"euler", "rk4"}) {
     for (const Case& c : spatial_cases()) {
       const analytic::NewtonEulerT<double> model(c.arm);
+      const analytic::Lagrangian lagrangian(c.arm);
       auto engine = make_engine("bullet:" + variant, c.arm);
       std::mt19937_64 rng(7);
-      double fd = 0, id = 0, mm = 0, bias = 0;
+      double fd = 0, id = 0, mm = 0, bias = 0, lag = 0;
       const int n = c.arm.dof();
       for (int k = 0; k < 100; ++k) {
         const Vector q = random_vector(rng, n, M_PI), qd = random_vector(rng, n, 3.0),
@@ -82,10 +85,17 @@ TEST_F(BulletSpatial, DynamicsMatchNewtonEuler) {
         id = std::max(id, relative(engine->inverse_dynamics(q, qd, qdd), model.inverse(q, qd, qdd)));
         mm = std::max(mm, relative(engine->mass_matrix(q), model.mass_matrix(q)));
         bias = std::max(bias, relative(engine->bias(q, qd), ne_bias(c.arm, q, qd)));
+        lag = std::max(
+            {lag, relative(engine->forward_dynamics(q, qd, tau), lagrangian.forward_dynamics(q, qd, tau)),
+             relative(engine->inverse_dynamics(q, qd, qdd), lagrangian.inverse_dynamics(q, qd, qdd)),
+             relative(engine->mass_matrix(q), lagrangian.mass_matrix(q)),
+             relative(engine->bias(q, qd), lagrangian.bias(q, qd))});
       }
       std::printf(
-          "bullet:%s %s vs Newton-Euler, max relative: forward %.3g, inverse %.3g, M %.3g, bias %.3g\n",
-          variant.c_str(), c.name.c_str(), fd, id, mm, bias);
+          "bullet:%s %s vs Newton-Euler, max relative: forward %.3g, inverse %.3g, M %.3g, bias %.3g; all "
+          "four "
+          "vs the Lagrangian %.3g\n",
+          variant.c_str(), c.name.c_str(), fd, id, mm, bias, lag);
       // Round-off. Measured on the model arms at most 7.0e-15 (forward,
       // arm3d), 100x; the random 8-link arm reaches 4.0e-13 (M is derived by
       // an LDLT of Bullet's M^-1, which amplifies round-off by M's condition
@@ -94,6 +104,7 @@ TEST_F(BulletSpatial, DynamicsMatchNewtonEuler) {
       EXPECT_LT(id, 1e-12) << c.name;
       EXPECT_LT(mm, 1e-12) << c.name;
       EXPECT_LT(bias, 1e-12) << c.name;
+      EXPECT_LT(lag, 1e-12) << c.name;
     }
   }
 }
@@ -118,18 +129,16 @@ TEST(BulletF32Spatial, ForwardDynamicsToSinglePrecision) {
 }
 
 // bullet:rk4 against a fine-step reference over 1 s from the contract's
-// reference state: the analytic RKF78 (per-step tolerance 1e-13, the
-// analytic adapter's reference; the analytic adapter itself refuses spatial
-// arms for now) over Newton–Euler forward dynamics, advanced and compared
-// every 1 ms (RKF78 takes one step per ms here). Its own error is estimated
-// against the same with steps of at most 0.5 ms and tolerance 1e-15. At dt 2e-4
-// the error shows RK4's fourth order where it is resolved; against classic
-// RK4 over Newton–Euler at the same dt, Bullet's RK4 is the same scheme
-// (round-off).
+// reference state: the analytic adapter's own reference (`analytic`:
+// Lagrangian, adaptive RKF78 at 1e-13) advanced and compared every 1 ms; its
+// own error is estimated against the same with two substeps and tolerance
+// 1e-15. At dt 2e-4 the error shows RK4's fourth order where it is
+// resolved; against analytic:rk4 at the same dt, Bullet's RK4 is the same
+// scheme (round-off).
 struct Rk4Errors {
   double reference = 0;      // max |q - q_ref| [rad], sampled every 1 ms
-  double reference_own = 0;  // max |q_ref - q_ref(0.5 ms, 1e-15)| [rad]
-  double same_scheme = 0;    // max |q - q_rk4(dt)| [rad], every step
+  double reference_own = 0;  // max |q_ref - q_ref(2 substeps, 1e-15)| [rad]
+  double same_scheme = 0;    // max |q - q_analytic:rk4| [rad], every step
 };
 
 // The reference's joint angles every 1 ms over 1 s, and its own error.
@@ -140,34 +149,35 @@ struct Reference {
 
 Reference rkf78_reference(const Arm& arm) {
   const int n = arm.dof();
-  const Vector q0 = reference_q(n), qd0 = reference_qd(n), zero = Vector::Zero(n);
-  ReferencePath reference(arm, ReferencePath::Scheme::rkf78, 1e-3, q0, qd0, zero, 1, 1e-13);
-  ReferencePath tighter(arm, ReferencePath::Scheme::rkf78, 5e-4, q0, qd0, zero, 1, 1e-15);
+  const Vector zero = Vector::Zero(n);
+  auto reference = make_engine("analytic", arm, 1e-3);
+  auto tighter =
+      make_engine("analytic", arm, 1e-3, {{"substeps", "2"}, {"abs_tol", "1e-15"}, {"rel_tol", "1e-15"}});
+  for (auto* e : {reference.get(), tighter.get()}) e->set_state(reference_q(n), reference_qd(n));
   Reference r;
   for (int s = 0; s < 1000; ++s) {
-    reference.step();
-    tighter.step();
-    tighter.step();
-    r.q.push_back(reference.q());
-    r.own_error = std::max(r.own_error, (reference.q() - tighter.q()).cwiseAbs().maxCoeff());
+    reference->step(zero);
+    tighter->step(zero);
+    r.q.push_back(reference->q());
+    r.own_error = std::max(r.own_error, (reference->q() - tighter->q()).cwiseAbs().maxCoeff());
   }
   return r;
 }
 
 Rk4Errors rk4_errors(const Arm& arm, const Reference& ref, double dt) {
   const int n = arm.dof();
-  const Vector q0 = reference_q(n), qd0 = reference_qd(n), zero = Vector::Zero(n);
+  const Vector zero = Vector::Zero(n);
   auto bullet = make_engine("bullet:rk4", arm, dt);
-  bullet->set_state(q0, qd0);
-  ReferencePath same(arm, ReferencePath::Scheme::rk4, dt, q0, qd0, zero);
+  auto same = make_engine("analytic:rk4", arm, dt);
+  for (auto* e : {bullet.get(), same.get()}) e->set_state(reference_q(n), reference_qd(n));
   const int per_sample = static_cast<int>(std::lround(1e-3 / dt));
   Rk4Errors e;
   e.reference_own = ref.own_error;
   for (const Vector& q_ref : ref.q) {
     for (int k = 0; k < per_sample; ++k) {
       bullet->step(zero);
-      same.step();
-      e.same_scheme = std::max(e.same_scheme, (bullet->q() - same.q()).cwiseAbs().maxCoeff());
+      same->step(zero);
+      e.same_scheme = std::max(e.same_scheme, (bullet->q() - same->q()).cwiseAbs().maxCoeff());
     }
     e.reference = std::max(e.reference, (bullet->q() - q_ref).cwiseAbs().maxCoeff());
   }
@@ -180,15 +190,15 @@ TEST_F(BulletSpatial, Rk4FollowsTheReference) {
     const Reference ref = rkf78_reference(arm);
     const Rk4Errors fine = rk4_errors(arm, ref, 1e-4), coarse = rk4_errors(arm, ref, 2e-4);
     std::printf(
-        "bullet:rk4 %s, 1 s: vs RKF78 reference %.3g rad at dt 1e-4, %.3g at 2e-4 (ratio %.1f); reference's "
-        "own %.3g; vs RK4 over Newton-Euler %.3g, %.3g rad\n",
+        "bullet:rk4 %s, 1 s: vs analytic RKF78 reference %.3g rad at dt 1e-4, %.3g at 2e-4 (ratio %.1f); "
+        "reference's own %.3g; vs analytic:rk4 %.3g, %.3g rad\n",
         stem.c_str(), fine.reference, coarse.reference, coarse.reference / fine.reference, fine.reference_own,
         fine.same_scheme, coarse.same_scheme);
-    // RK4 truncation on arm4_oblique: measured 9.7e-14 rad at dt 1e-4 (1.53e-12
-    // at 2e-4: ratio 15.8, fourth order), 3x. arm3d's 1.6e-14 is below the
+    // RK4 truncation on arm4_oblique: measured 9.7e-14 rad at dt 1e-4
+    // (1.53e-12 at 2e-4: fourth order), 3x. arm3d's 1.6e-14 is at the
     // reference's own error (2.0e-14): unresolved, inside the same bound.
     EXPECT_LT(fine.reference, 3e-13) << stem;
-    // Same scheme, round-off: measured 1.6e-15 (arm3d), 5.6e-15 at 2e-4; 100x.
+    // Same scheme, round-off: measured 1.3e-15, 4.3e-15 at 2e-4; 100x.
     EXPECT_LT(fine.same_scheme, 2e-13) << stem;
     EXPECT_LT(coarse.same_scheme, 5e-13) << stem;
     if (stem == "arm4_oblique") {
@@ -197,35 +207,33 @@ TEST_F(BulletSpatial, Rk4FollowsTheReference) {
   }
 }
 
-// bullet:euler against semi-implicit Euler over Newton–Euler (what
-// analytic:euler does with its Lagrangian on planar arms): the same scheme,
-// so they agree to round-off. 0.5 s at dt 1e-4 from the reference state.
-TEST_F(BulletSpatial, EulerMatchesSemiImplicitEulerToRoundOff) {
+// bullet:euler against analytic:euler (the Lagrangian stepped by
+// semi-implicit Euler): the same scheme, so they agree to round-off. 0.5 s
+// at dt 1e-4 from the reference state, with a constant random torque.
+TEST_F(BulletSpatial, EulerMatchesAnalyticEulerToRoundOff) {
   for (const Case& c : spatial_cases()) {
     const int n = c.arm.dof();
     const double dt = 1e-4;
     std::mt19937_64 rng(5);
-    const Vector q0 = reference_q(n), qd0 = reference_qd(n), tau = random_vector(rng, n, 1.0);
+    const Vector tau = random_vector(rng, n, 1.0);
     auto bullet = make_engine("bullet:euler", c.arm, dt);
-    bullet->set_state(q0, qd0);
-    ReferencePath euler(c.arm, ReferencePath::Scheme::semi_implicit_euler, dt, q0, qd0, tau);
+    auto euler = make_engine("analytic:euler", c.arm, dt);
+    for (auto* e : {bullet.get(), euler.get()}) e->set_state(reference_q(n), reference_qd(n));
     double worst = 0.0, worst_abs = 0.0;
     for (int k = 0; k < 5000; ++k) {
       bullet->step(tau);
-      euler.step();
+      euler->step(tau);
       // Relative to max(1, |q|): arm3d's light roll link spins up to 157
       // rad (630 rad/s, far past Bullet's default 100 rad/s clamp, which
       // the adapter lifts), where one ulp of q is 2.8e-14 rad.
-      const double dq = (bullet->q() - euler.q()).cwiseAbs().maxCoeff();
+      const double dq = (bullet->q() - euler->q()).cwiseAbs().maxCoeff();
       worst_abs = std::max(worst_abs, dq);
-      worst = std::max(worst, dq / std::max(1.0, euler.q().cwiseAbs().maxCoeff()));
+      worst = std::max(worst, dq / std::max(1.0, euler->q().cwiseAbs().maxCoeff()));
     }
-    std::printf(
-        "bullet:euler vs semi-implicit Euler over Newton-Euler %s, 0.5 s at dt 1e-4: %.3g rad, relative "
-        "%.3g\n",
-        c.name.c_str(), worst_abs, worst);
-    // Round-off: measured 3.4e-15 relative (random5_spatial_damped), 100x.
-    EXPECT_LT(worst, 3e-13) << c.name;
+    std::printf("bullet:euler vs analytic:euler %s, 0.5 s at dt 1e-4: %.3g rad, relative %.3g\n",
+                c.name.c_str(), worst_abs, worst);
+    // Round-off: measured 6.1e-15 (random5_spatial_damped) relative, 100x.
+    EXPECT_LT(worst, 6e-13) << c.name;
   }
 }
 

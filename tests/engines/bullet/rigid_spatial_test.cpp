@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 
+#include "conformance/checks.hpp"
 #include "spatial_support.hpp"
 #include "support/random_arm.hpp"
 
@@ -54,8 +56,8 @@ TEST_F(BulletRigidSpatial, SetStateRoundTripsForAnyAxis) {
 }
 
 // Without gravity, a torque on each joint in turn: 0.01 s of Bullet's rigid
-// bodies against semi-implicit Euler over Newton–Euler. A wrong sign or a
-// torque about the wrong axis would be 100% off.
+// bodies against analytic:euler. A wrong sign or a torque about the wrong
+// axis would be 100% off.
 TEST_F(BulletRigidSpatial, TorquesActAboutTheJointAxesWithTheContractsSigns) {
   for (const std::string stem : {"arm3d", "arm4_oblique"}) {
     Arm arm = model_arm(stem);
@@ -65,13 +67,14 @@ TEST_F(BulletRigidSpatial, TorquesActAboutTheJointAxesWithTheContractsSigns) {
     for (int j = 0; j < n; ++j) {
       const Vector tau = Vector::Unit(n, j) * 0.1, q0 = reference_q(n), zero = Vector::Zero(n);
       auto rigid = make_engine("bullet-rigid", arm, 1e-4);
+      auto model = make_engine("analytic:euler", arm, 1e-4);
       rigid->set_state(q0, zero);
-      ReferencePath model(arm, ReferencePath::Scheme::semi_implicit_euler, 1e-4, q0, zero, tau);
+      model->set_state(q0, zero);
       for (int k = 0; k < 100; ++k) {
         rigid->step(tau);
-        model.step();
+        model->step(tau);
       }
-      worst = std::max(worst, (rigid->qd() - model.qd()).cwiseAbs().maxCoeff() / model.qd().norm());
+      worst = std::max(worst, (rigid->qd() - model->qd()).cwiseAbs().maxCoeff() / model->qd().norm());
     }
     std::printf(
         "bullet-rigid %s, 0.01 s of tau_j = 0.1 N m from rest: max |qd - qd_model| / |qd_model| %.3g\n",
@@ -97,8 +100,52 @@ TEST_F(BulletRigidSpatial, SettingsAndVersionAreAudited) {
   EXPECT_THROW(make_engine("bullet-rigid", model_arm("arm3d"), 1e-3, {{"gyroscopic", "on"}}), InputError);
 }
 
-// First-order convergence to the analytic trajectory (RKF78 over
-// Newton–Euler) over 0.5 s from the reference state, errors sampled every
+// The conformance suite's one-step check on spatial arms (its function,
+// its states: one step from rest under a random torque, qd1 / dt against
+// the analytic acceleration). Bullet's 10 sequential-impulse iterations
+// start every joint row from zero impulse (joints are not warm started), and
+// on spatial arms they converge far less than on the planar arm (6.7e-4
+// there). Converged (10000 iterations, erp 0 so that the round-off gaps of
+// the posed anchors are not fed back as velocity) what is left is O(dt^4):
+// the relative angular velocity is solved about the hinge axes at the
+// step's start, but qd is read about the axes after the position update,
+// which have turned by O(dt^2) (cos of that angle: dt^4). It falls 123x
+// (= 3.33^4) from dt 1e-3 to 3e-4 and reaches round-off at 1e-4. Neither
+// is an adapter error; the planar arm's axes never turn.
+double one_step(const Arm& arm, double dt, const std::map<std::string, std::string>& options) {
+  const analytic::Lagrangian model(arm);
+  const conformance::OneStepPlan plan{dt, "", 0.0, "solver convergence"};
+  auto make = [&](double h) { return make_engine("bullet-rigid", arm, h, options); };
+  return conformance::one_step_residual(make, model, plan).worst;
+}
+
+TEST_F(BulletRigidSpatial, OneStepResidualIsTheSolversNotTheAdapters) {
+  const std::map<std::string, std::string> converged = {{"iterations", "10000"}, {"erp", "0"}};
+  for (const std::string stem : {"arm3", "arm3d", "arm4_oblique"}) {
+    const Arm arm = model_arm(stem);
+    const double by_default = one_step(arm, 1e-3, {});
+    const double more = one_step(arm, 1e-3, {{"iterations", "100"}, {"erp", "0"}});
+    const double at_1e3 = one_step(arm, 1e-3, converged), at_3e4 = one_step(arm, 3e-4, converged),
+                 at_1e4 = one_step(arm, 1e-4, converged);
+    std::printf(
+        "bullet-rigid %s one step from rest vs qdd (conformance states): dt 1e-3: 10 iterations %.3g, 100 "
+        "(erp 0) %.3g, 10000 (erp 0) %.3g; 10000 at dt 3e-4 %.3g (ratio %.0f), at 1e-4 %.3g\n",
+        stem.c_str(), by_default, more, at_1e3, at_3e4, at_1e3 / at_3e4, at_1e4);
+    // Round-off once converged at dt 1e-4: measured 1.6e-15 (arm3), 6.7e-15 (arm3d),
+    // 1.6e-13 (arm4_oblique: its light thin last link conditions the
+    // solve worst), ~100x.
+    EXPECT_LT(at_1e4, 2e-11) << stem;
+    if (stem == "arm3") {
+      EXPECT_LT(at_1e3, 1e-13) << "planar: the axes do not turn";  // measured 6.7e-15
+    } else {
+      EXPECT_GT(at_1e3 / at_3e4, 80.0) << stem << ": O(dt^4) (measured 123)";
+      EXPECT_LT(at_1e3 / at_3e4, 190.0) << stem << ": O(dt^4) (measured 123)";
+    }
+  }
+}
+
+// First-order convergence to the analytic trajectory (the `analytic`
+// reference, RKF78 over the Lagrangian) over 0.5 s from the reference state, errors sampled every
 // 4 ms, at dt 4e-3 .. 5e-4; the order is the least-squares slope of
 // log(error) against log(dt). With Bullet's 10 solver iterations the
 // unconverged impulses add an error of their own on arm4_oblique; with 100
@@ -107,10 +154,11 @@ std::vector<double> convergence_errors(const Arm& arm, const std::vector<double>
   const int n = arm.dof();
   const Vector q0 = reference_q(n), qd0 = reference_qd(n), zero = Vector::Zero(n);
   std::vector<Vector> reference;
-  ReferencePath path(arm, ReferencePath::Scheme::rkf78, 4e-3, q0, qd0, zero);
+  auto path = make_engine("analytic", arm, 4e-3);
+  path->set_state(q0, qd0);
   for (int s = 0; s < 125; ++s) {
-    path.step();
-    reference.push_back(path.q());
+    path->step(zero);
+    reference.push_back(path->q());
   }
   std::vector<double> errors;
   for (const double dt : dts) {

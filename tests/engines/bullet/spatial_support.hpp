@@ -1,19 +1,15 @@
 // Independent references for the Bullet adapters on spatial arms: the
 // contract's kinematics written out with Eigen::AngleAxisd, finite
-// differences of an engine's tip, and fixed-step and adaptive trajectories
-// over the analytic recursive Newton–Euler (src/analytic/newton_euler.hpp,
-// which accepts spatial arms; the analytic adapter does not yet).
+// differences of an engine's tip, random spatial arms, and the bias from the
+// analytic recursive Newton–Euler (src/analytic/newton_euler.hpp).
 // Conventions and units as in include/crossdyn/arm.hpp.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <functional>
-#include <memory>
 #include <random>
 #include <string>
 
-#include "analytic/integrators.hpp"
 #include "analytic/newton_euler.hpp"
 #include "bullet_test_support.hpp"
 #include "model/model_file.hpp"
@@ -112,54 +108,6 @@ inline Vector ne_bias(const Arm& arm, const Vector& q, const Vector& qd) {
   for (int i = 0; i < arm.dof(); ++i) b[i] -= arm.links[i].damping * qd[i];
   return b;
 }
-
-// Newton–Euler forward dynamics with the torque held, as an integrator's f.
-inline analytic::Acceleration ne_acceleration(const Arm& arm, const Vector& tau) {
-  auto model = std::make_shared<analytic::NewtonEulerT<double>>(arm);
-  return [model, tau](const Vector& q, const Vector& qd) { return model->forward(q, qd, tau); };
-}
-
-// A trajectory over Newton–Euler integrated alongside an engine, advancing
-// by dt per call.
-class ReferencePath {
- public:
-  enum class Scheme { semi_implicit_euler, rk4, rkf78 };
-  // substeps: fixed-step schemes take this many steps of dt/substeps per
-  // call; tolerance: RKF78's per-step error control, abs and rel (1e-13 is
-  // the analytic adapter's reference).
-  ReferencePath(const Arm& arm, Scheme scheme, double dt, const Vector& q0, const Vector& qd0,
-                const Vector& tau, int substeps = 1, double tolerance = 1e-13)
-      : f_(ne_acceleration(arm, tau)),
-        scheme_(scheme),
-        dt_(dt),
-        substeps_(substeps),
-        tolerance_(tolerance),
-        q_(q0),
-        qd_(qd0) {}
-
-  void step() {
-    const double h = dt_ / substeps_;
-    switch (scheme_) {
-      case Scheme::semi_implicit_euler:
-        for (int s = 0; s < substeps_; ++s) analytic::semi_implicit_euler_step(f_, q_, qd_, h);
-        break;
-      case Scheme::rk4:
-        for (int s = 0; s < substeps_; ++s) analytic::rk4_step(f_, q_, qd_, h);
-        break;
-      case Scheme::rkf78: analytic::adaptive_rkf78(f_, q_, qd_, dt_, tolerance_, tolerance_); break;
-    }
-  }
-  const Vector& q() const { return q_; }
-  const Vector& qd() const { return qd_; }
-
- private:
-  analytic::Acceleration f_;
-  Scheme scheme_;
-  double dt_;
-  int substeps_;
-  double tolerance_;
-  Vector q_, qd_;
-};
 
 // The contract's reference state of arm3d (and the same pattern for longer
 // arms): q = (0.1, 0.2, ...), qd = (0.5, -0.7, 0.9, -1.1, ...).

@@ -1,12 +1,14 @@
 // Tip position and Jacobian of all three Bullet engines against the
-// contract's formula (written out independently in spatial_support.hpp) and
-// against finite differences of each engine's own tip, on the planar arm3
-// and the spatial arm3d and arm4_oblique, at random joint angles.
+// contract's formula (written out independently in spatial_support.hpp), the
+// analytic model's kinematics (src/analytic/kinematics.hpp through
+// Lagrangian) and finite differences of each engine's own tip, on the planar
+// arm3 and the spatial arm3d and arm4_oblique, at random joint angles.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
+#include "analytic/lagrangian.hpp"
 #include "spatial_support.hpp"
 #include "support/random_arm.hpp"
 
@@ -16,11 +18,13 @@ namespace {
 struct TipErrors {
   double position = 0;     // max |p - p_contract| [m]
   double jacobian = 0;     // max |J - J_contract| (m/rad linear, 1 angular)
+  double analytic = 0;     // max of both against the analytic model's
   double differences = 0;  // max |J_linear - d p / d q by differences| [m/rad]
 };
 
 TipErrors tip_errors(Engine& e, double h) {
   const Arm& arm = e.arm();
+  const analytic::Lagrangian model(arm);
   std::mt19937_64 rng(23);
   TipErrors err;
   for (int k = 0; k < 50; ++k) {
@@ -29,6 +33,8 @@ TipErrors tip_errors(Engine& e, double h) {
     const Matrix J = e.tip_jacobian(q);
     err.position = std::max(err.position, (p - contract_frames(arm, q).tip).cwiseAbs().maxCoeff());
     err.jacobian = std::max(err.jacobian, (J - contract_jacobian(arm, q)).cwiseAbs().maxCoeff());
+    err.analytic = std::max({err.analytic, (p - model.tip_position(q)).cwiseAbs().maxCoeff(),
+                             (J - model.tip_jacobian(q)).cwiseAbs().maxCoeff()});
     err.differences = std::max(err.differences,
                                (J.topRows(3) - tip_jacobian_by_differences(e, q, h)).cwiseAbs().maxCoeff());
   }
@@ -60,9 +66,12 @@ TEST(BulletTip, MatchesTheContractAndFiniteDifferences) {
     for (const std::string stem : {"arm3", "arm3d", "arm4_oblique"}) {
       auto engine = make_engine(b.engine, model_arm(stem));
       const TipErrors err = tip_errors(*engine, b.h);
-      std::printf("%s %s tip: position %.3g m, Jacobian %.3g, vs differences (h %.0e) %.3g m/rad\n",
-                  b.engine.c_str(), stem.c_str(), err.position, err.jacobian, b.h, err.differences);
+      std::printf(
+          "%s %s tip vs contract: position %.3g m, Jacobian %.3g; vs analytic model %.3g; vs differences (h "
+          "%.0e) %.3g m/rad\n",
+          b.engine.c_str(), stem.c_str(), err.position, err.jacobian, err.analytic, b.h, err.differences);
       EXPECT_LT(err.position, b.position) << b.engine << " " << stem;
+      EXPECT_LT(err.analytic, std::max(b.position, b.jacobian)) << b.engine << " " << stem;
       EXPECT_LT(err.jacobian, b.jacobian) << b.engine << " " << stem;
       EXPECT_LT(err.differences, b.differences) << b.engine << " " << stem;
     }
