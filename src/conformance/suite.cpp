@@ -159,7 +159,7 @@ void queries_leave_the_state(CheckResult& r, Engine& e, const Subject&, const an
 // One step from rest, dt and reference chosen by the engine's class
 // (tolerances.hpp, one_step_plan).
 void one_step(CheckResult& r, Engine& e, const Subject& s, const analytic::Lagrangian& ref) {
-  const OneStepPlan plan = one_step_plan(e.info());
+  const OneStepPlan plan = one_step_plan(e.info(), !e.arm().is_planar());
   judge(r, one_step_residual(s.make, ref, plan), plan.tolerance, plan.kind);
   r.detail = "one step of " + std::to_string(plan.dt) + " s against " +
              (plan.scheme.empty() ? std::string("dt qdd(q0)") : "analytic " + plan.scheme) +

@@ -161,6 +161,15 @@ inline double joint_separation_tolerance() { return 5e-14 * tolerance_scale(); }
 //    class bound is set by Bullet and is too coarse to catch a 0.1% gravity
 //    error in either engine; tests/engines/ode and tests/engines/bullet
 //    catch it with trajectories and with converged solver settings.
+//    On spatial arms Bullet's 10 iterations converge far less: measured
+//    5.1e-3 (arm3d) and 0.386 (arm4_oblique). More iterations (erp 0)
+//    take it down to an O(dt⁴) term of the position update (the hinge axes
+//    turn by O(dt²) before qd is read: 5.7e-11 and 6.3e-10 at dt 1e-3,
+//    6.7e-15 and 1.6e-13 at 1e-4), so it is the solver's, not the adapter's
+//    (tests/engines/bullet/rigid_spatial_test.cpp). The spatial maximal
+//    bound is set from that figure and catches only gross errors (a wrong
+//    axis or sign); trajectories and the converged one-step test catch the
+//    rest.
 struct OneStepPlan {
   double dt = 0.0;     // [s]
   std::string scheme;  // "euler" or "rk4": compare with that scheme; empty: with dt qdd(q0)
@@ -168,7 +177,8 @@ struct OneStepPlan {
   const char* kind = "";  // "round-off", "truncation" or "solver convergence"
 };
 
-inline OneStepPlan one_step_plan(const EngineInfo& info) {
+// `spatial`: the arm has a joint axis other than +z (Arm::is_planar() false).
+inline OneStepPlan one_step_plan(const EngineInfo& info, bool spatial = false) {
   const double s = tolerance_scale();
   const std::string& matched = info.matched_integrator;
   switch (engine_class(info)) {
@@ -178,7 +188,9 @@ inline OneStepPlan one_step_plan(const EngineInfo& info) {
     case EngineClass::float32:
       return {1e-4, matched, 3e-5 * s, "round-off"};  // 2.7e-7 matched, 3.3e-7 not: 90x
     case EngineClass::maximal:
-      return {1e-3, "", 2e-3 * s, "solver convergence"};  // 6.7e-4 (Bullet rigid): 3x
+      if (spatial)
+        return {1e-3, "", 1.2 * s, "solver convergence"};  // 0.386 (Bullet rigid, arm4_oblique): 3x
+      return {1e-3, "", 2e-3 * s, "solver convergence"};   // 6.7e-4 (Bullet rigid): 3x
   }
   return {};
 }
