@@ -14,7 +14,7 @@ if(NOT ODE_FOUND)
   return()
 endif()
 
-crossdyn_add_adapter(ode SOURCES ode_engine.cpp LIBRARIES PkgConfig::ODE)
+crossdyn_add_adapter(ode SOURCES ode_engine.cpp ode_arm.cpp ode_support.cpp LIBRARIES PkgConfig::ODE)
 # ODE's headers are included as system headers so -Werror covers crossdyn's
 # code only. ode/precision.h defines dDOUBLE unless dIDESINGLE is set; the
 # pkg-config cflags of Debian's package give no precision flag, so crossdyn
