@@ -1,7 +1,7 @@
 // Shared pieces of the ODE adapter's spatial tests: engines through the
 // registry, the contract's kinematics computed independently of the
-// adapter, and a fine reference trajectory from crossdyn's analytic
-// Newton–Euler.
+// adapter, and fine reference trajectories (the analytic adapter's, and one
+// from crossdyn's Newton–Euler alone to check it).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -82,14 +82,31 @@ struct ContractKinematics {
   }
 };
 
-// The free arm (zero torque) integrated by crossdyn's adaptive RKF78 over
-// the analytic Newton–Euler forward dynamics (analytic/newton_euler.hpp,
-// M from n passes plus LDLT), sampled every `every` seconds.
+// The free arm (zero torque) sampled every `every` seconds.
 struct Sample {
   Vector q, qd;
 };
+
+// The reference: the analytic adapter's default variant (the Lagrangian
+// with adaptive RKF78, tolerances 1e-13 per step), one engine step per
+// sample.
 inline std::vector<Sample> reference_path(const Arm& arm, const Vector& q0, const Vector& qd0, double every,
                                           int samples) {
+  auto ref = make("analytic", arm, every);
+  ref->set_state(q0, qd0);
+  std::vector<Sample> path;
+  for (int k = 0; k < samples; ++k) {
+    ref->step(Vector::Zero(arm.dof()));
+    path.push_back({ref->q(), ref->qd()});
+  }
+  return path;
+}
+
+// An independent one: crossdyn's RKF78 (tolerances 1e-14) over the analytic
+// Newton–Euler forward dynamics (analytic/newton_euler.hpp: M from n passes
+// plus LDLT), no Lagrangian involved.
+inline std::vector<Sample> newton_euler_path(const Arm& arm, const Vector& q0, const Vector& qd0,
+                                             double every, int samples) {
   const analytic::NewtonEulerT<double> model(arm);
   const Vector tau = Vector::Zero(arm.dof());
   const analytic::Acceleration f = [&](const Vector& q, const Vector& qd) {

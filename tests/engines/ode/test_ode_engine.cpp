@@ -169,17 +169,20 @@ TEST(OdeEngine, OneStepFromRestMatchesAnalyticAcceleration) {
       EXPECT_LT(err, 2.0 * kOdeCfm / dt) << id << " dt " << dt;  // CFM's bias: 2.9x measured
     }
   }
-  // With cfm=0 the exact LCP of dWorldStep leaves ERP acting on the
-  // rounding-level anchor gaps of the posed bodies, a velocity correction
-  // amplified by 1/dt² (measured 6.5e-19/dt²: 6.5e-13 at 1e-3, 6.5e-11 at
-  // 1e-4); with erp=0 too, round-off only (measured 8.2e-16).
+  // With cfm=0 the exact LCP of dWorldStep leaves round-off only, with ERP
+  // on or off (measured 1.1e-15 both): the adapter chains each body's
+  // position through ODE's own hinge anchors (ode_arm.cpp, pose), so the two
+  // copies of every anchor agree to ~1 ulp. Posing each body from the
+  // frames independently left rounding-level gaps that ERP "corrected" with
+  // velocities of gap/dt, a residual of 6.5e-19/dt² to 1.3e-18/dt² (6.5e-13
+  // to 1.3e-12 at dt 1e-3): the bound below catches that.
   for (double dt : {1e-3, 1e-4}) {
     const double err = one_step_error("ode:step", arm, dt, {{"cfm", "0"}});
     const double exact = one_step_error("ode:step", arm, dt, {{"cfm", "0"}, {"erp", "0"}});
     std::printf("ode:step dt=%g: cfm=0 relative error %.3g (%.3g /dt^2), cfm=erp=0 %.3g\n", dt, err,
                 err * dt * dt, exact);
-    EXPECT_LT(err, 1e-17 / (dt * dt));  // 15x the measured 1/dt² coefficient
-    EXPECT_LT(exact, 1e-13);            // round-off: 120x
+    EXPECT_LT(err, 1e-13);    // round-off: 90x
+    EXPECT_LT(exact, 1e-13);  // round-off: 90x
   }
 }
 

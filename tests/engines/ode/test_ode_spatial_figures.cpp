@@ -94,25 +94,35 @@ double path_error(const std::string& id, const Arm& arm, double dt, const std::v
   return worst;
 }
 
-// The reference: crossdyn's RKF78 (tolerances 1e-14) over
-// newton_euler_forward, not the analytic adapter (which refuses spatial
-// arms on this branch). Checked against classic RK4 at dt = 1e-5 over the
-// same right-hand side: measured 1.2e-14 rad (arm3d), 1.1e-14 (arm4_oblique)
-// at 0.5 s, nine orders below ODE's errors.
+// The reference is the analytic adapter (analytic:lagrange, RKF78 at
+// 1e-13 per step). Checked against two others: crossdyn's RKF78 at 1e-14
+// over newton_euler_forward (another formulation of the dynamics) and
+// classic RK4 at dt = 1e-5 over the same. Measured (printed): 2.1e-14 and
+// 1.3e-14 rad between the formulations over the 25 samples, 1.1e-14 and
+// 9.2e-15 rad for RK4 at 0.5 s (arm3d, arm4_oblique): ten orders of
+// magnitude below ODE's errors.
 TEST(OdeSpatialFigures, ReferenceIsFine) {
   for (const char* name : {"arm3d", "arm4_oblique"}) {
     const Arm arm = model(name);
     const std::vector<Sample> ref = reference_path(arm, start_q(arm), start_qd(arm), kEvery, kSamples);
-    const analytic::NewtonEulerT<double> ne(arm);
+    const std::vector<Sample> ne = newton_euler_path(arm, start_q(arm), start_qd(arm), kEvery, kSamples);
+    double formulations = 0.0;
+    for (std::size_t k = 0; k < ref.size(); ++k)
+      formulations = std::max(formulations, (ref[k].q - ne[k].q).cwiseAbs().maxCoeff());
+    const analytic::NewtonEulerT<double> rnea(arm);
     const Vector tau = Vector::Zero(arm.dof());
     const analytic::Acceleration f = [&](const Vector& q, const Vector& qd) {
-      return ne.forward(q, qd, tau);
+      return rnea.forward(q, qd, tau);
     };
     Vector q = start_q(arm), qd = start_qd(arm);
     for (long k = 0; k < 50000; ++k) analytic::rk4_step(f, q, qd, 1e-5);
-    const double diff = (q - ref.back().q).cwiseAbs().maxCoeff();
-    std::printf("%s: reference (RKF78) vs RK4 at dt 1e-5, q at 0.5 s: %.3g rad\n", name, diff);
-    EXPECT_LT(diff, 1e-12) << name;  // round-off and RK4's truncation: ~100x measured
+    const double rk4 = (q - ref.back().q).cwiseAbs().maxCoeff();
+    std::printf(
+        "%s: analytic adapter vs RKF78 over newton_euler_forward, max |dq| %.3g rad; vs RK4 at dt 1e-5 "
+        "(q at 0.5 s) %.3g rad\n",
+        name, formulations, rk4);
+    EXPECT_LT(formulations, 2e-12) << name;  // RKF78 at 1e-13 per step and round-off: ~100x measured
+    EXPECT_LT(rk4, 2e-12) << name;           // RK4's truncation at 1e-5 and round-off: ~100x measured
   }
 }
 

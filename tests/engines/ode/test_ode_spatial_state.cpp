@@ -102,33 +102,39 @@ TEST(OdeSpatial, SignsForAnyAxis) {
 
 // Energy of the posed bodies (T with the world inertia R I R^T and ODE's
 // world-frame angular velocity) equals the analytic energy of the same
-// joint state (analytic::link_energy, Newton–Euler link velocities).
-double posed_energy_residual(const Arm& engine_arm, const Arm& reference_arm, std::mt19937_64& rng) {
-  auto e = make("ode", engine_arm);
-  double worst = 0.0;
-  for (int k = 0; k < 50; ++k) {
-    const Vector q = testing::random_vector(rng, engine_arm.dof(), 3.14);
-    const Vector qd = testing::random_vector(rng, engine_arm.dof(), 3.0);
-    e->set_state(q, qd);
-    const Energy a = e->energy(), b = analytic::link_energy(reference_arm, q, qd);
-    worst = std::max({worst, std::abs(a.kinetic - b.kinetic), std::abs(a.potential - b.potential)});
-  }
-  return worst / reference_arm.energy_scale();
-}
-
+// joint state: analytic::link_energy (Newton–Euler link velocities) and the
+// analytic adapter's (the Lagrangian's).
 TEST(OdeSpatial, PosedEnergyMatchesAnalytic) {
   for (const char* name : {"arm3", "arm3d", "arm4_oblique"}) {
     std::mt19937_64 rng(3);
     const Arm arm = model(name);
-    const double r = posed_energy_residual(arm, arm, rng);
-    std::printf("%s: posed energy vs link_energy, 50 random states: worst %.3g of energy_scale\n", name, r);
-    EXPECT_LT(r, 5e-14) << name;  // round-off: measured (printed) <= 4.4e-16, ~100x
+    auto e = make("ode", arm);
+    auto lagrangian = make("analytic", arm);
+    double links = 0.0, adapter = 0.0;
+    for (int k = 0; k < 50; ++k) {
+      const Vector q = testing::random_vector(rng, arm.dof(), 3.14);
+      const Vector qd = testing::random_vector(rng, arm.dof(), 3.0);
+      e->set_state(q, qd);
+      lagrangian->set_state(q, qd);
+      const Energy a = e->energy(), b = analytic::link_energy(arm, q, qd), c = lagrangian->energy();
+      links = std::max({links, std::abs(a.kinetic - b.kinetic), std::abs(a.potential - b.potential)});
+      adapter = std::max({adapter, std::abs(a.kinetic - c.kinetic), std::abs(a.potential - c.potential)});
+    }
+    links /= arm.energy_scale();
+    adapter /= arm.energy_scale();
+    std::printf(
+        "%s: posed energy, 50 random states: vs link_energy %.3g, vs analytic adapter %.3g of "
+        "energy_scale\n",
+        name, links, adapter);
+    EXPECT_LT(links, 5e-14) << name;    // round-off: measured (printed) <= 4.2e-16, ~100x
+    EXPECT_LT(adapter, 5e-14) << name;  // round-off, as above
   }
 }
 
 // Tip position and Jacobian against the contract's formula computed here
-// with rotation matrices, and the Jacobian's linear rows against central
-// differences of the engine's own tip position.
+// with rotation matrices and against the analytic adapter's kinematics, and
+// the Jacobian's linear rows against central differences of the engine's
+// own tip position.
 TEST(OdeSpatial, TipPositionAndJacobian) {
   std::mt19937_64 rng(17);
   for (const char* name : {"arm3", "arm3d", "arm4_oblique"}) {
@@ -138,13 +144,17 @@ TEST(OdeSpatial, TipPositionAndJacobian) {
     EXPECT_EQ(c.tip_position.support, Support::derived);
     EXPECT_EQ(c.tip_jacobian.support, Support::derived);
     EXPECT_NE(c.tip_jacobian.how.find("dJointGetHingeAxis"), std::string::npos);
-    double worst_p = 0.0, worst_J = 0.0, worst_fd = 0.0;
+    auto lagrangian = make("analytic", arm);  // the Lagrangian's forward kinematics
+    double worst_p = 0.0, worst_J = 0.0, worst_fd = 0.0, worst_analytic = 0.0;
     for (int k = 0; k < 20; ++k) {
       const Vector q = testing::random_vector(rng, arm.dof(), 3.14);
       const ContractKinematics ref(arm, q);
       worst_p = std::max(worst_p, (e->tip_position(q) - ref.tip()).cwiseAbs().maxCoeff());
       const Matrix J = e->tip_jacobian(q);
       worst_J = std::max(worst_J, (J - ref.jacobian()).cwiseAbs().maxCoeff());
+      worst_analytic =
+          std::max(worst_analytic, (e->tip_position(q) - lagrangian->tip_position(q)).cwiseAbs().maxCoeff());
+      worst_analytic = std::max(worst_analytic, (J - lagrangian->tip_jacobian(q)).cwiseAbs().maxCoeff());
       const double h =
           1e-5;  // central differences: truncation h^2 |p'''|/6 ~ 4e-11, round-off eps |p|/h ~ 5e-11
       for (int j = 0; j < arm.dof(); ++j) {
@@ -157,10 +167,11 @@ TEST(OdeSpatial, TipPositionAndJacobian) {
     }
     std::printf(
         "%s, 20 random q: tip vs contract %.3g m, Jacobian vs contract %.3g, linear rows vs central "
-        "differences %.3g m/rad\n",
-        name, worst_p, worst_J, worst_fd);
-    EXPECT_LT(worst_p, 1e-13) << name;   // round-off: measured (printed) ~1e-15, ~100x
-    EXPECT_LT(worst_J, 1e-13) << name;   // round-off, as the position
+        "differences %.3g m/rad, both vs the analytic adapter %.3g\n",
+        name, worst_p, worst_J, worst_fd, worst_analytic);
+    EXPECT_LT(worst_p, 1e-13) << name;         // round-off: measured (printed) ~1e-15, ~100x
+    EXPECT_LT(worst_analytic, 1e-13) << name;  // round-off, as the position
+    EXPECT_LT(worst_J, 1e-13) << name;         // round-off, as the position
     EXPECT_LT(worst_fd, 2e-10) << name;  // truncation + cancellation of the quotient: 3x measured 6.6e-11
   }
 }
