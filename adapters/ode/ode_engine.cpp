@@ -120,8 +120,9 @@ class OdeEngine final : public Engine {
          num(d.gravity[0]) + "," + num(d.gravity[1]) + "," + num(d.gravity[2]), "from the model"},
         {"linear_damping", num(0.0), num(d.linear_damping), "world and body damping kept off"},
         {"angular_damping", num(0.0), num(d.angular_damping), "world and body damping kept off"},
-        {"joint_damping", arm().has_damping() ? "hinge torque -d*qd" : "none (model has none)", "none",
-         "model joint damping applied as explicit hinge torque -d_i*qd_i, qd at the start of the step"},
+        {"joint_damping", arm().has_damping() ? "hinge torque -d*qd" : "none", "none",
+         "the model's joint damping (none here if the model has none) applied as an explicit hinge torque "
+         "-d_i*qd_i, qd at the start of the step"},
         {"auto_disable", "0", std::to_string(d.auto_disable), "bodies never put to sleep"},
         {"max_angular_speed", num(dInfinity), num(d.max_angular_speed), "no clamp on body angular speed"},
         {"gyroscopic_mode", settings_.gyroscopic ? "1" : "0", std::to_string(d.gyroscopic),
