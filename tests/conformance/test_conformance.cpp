@@ -41,6 +41,19 @@ std::string case_name(const ::testing::TestParamInfo<Case>& p) {
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.engine << " on " << c.model << ": " << c.check; }
 
+// Disagreements that are the engine's, measured and explained: the suite
+// must keep reporting them (the check has to fail here; if it ever passes,
+// drop the entry). dWorldQuickStep's default 20 SOR iterations do not
+// converge on spatial chains with light links: one step from rest is off by
+// 2.6e-2 (arm3d) and 0.42 (arm4_oblique) against the bound 2e-3 (200
+// iterations: 8.4e-3, 5.3e-2; 2000: 7.0e-7, 2.4e-7, a pass; 20000:
+// dWorldStep's 7.1e-9, 2.4e-7, the CFM bias). docs/engines.md, ode;
+// tests/engines/ode/test_ode_spatial_figures.cpp.
+bool known_disagreement(const Case& c) {
+  return c.engine == "ode:quickstep" && c.check == "one_step" &&
+         (c.model == "arm3d" || c.model == "arm4_oblique");
+}
+
 class Conformance : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Conformance, Check) {
@@ -54,7 +67,7 @@ TEST_P(Conformance, Check) {
   const CheckResult r = run_check(c.check, subject, arm);
   if (!std::isnan(r.residual)) RecordProperty("worst_residual", std::to_string(r.residual));
   if (r.status == "skip") GTEST_SKIP() << c.engine << ": " << r.detail;
-  EXPECT_EQ(r.status, "pass") << c.check << ": " << r.detail;
+  EXPECT_EQ(r.status, known_disagreement(c) ? "fail" : "pass") << c.check << ": " << r.detail;
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, Conformance, ::testing::ValuesIn(all_cases()), case_name);
