@@ -41,6 +41,23 @@ std::string case_name(const ::testing::TestParamInfo<Case>& p) {
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.engine << " on " << c.model << ": " << c.check; }
 
+// Disagreements that are the engine's, measured and explained: the suite
+// must keep reporting them (the check has to fail here; if it ever passes,
+// drop the entry). dWorldQuickStep's default 20 SOR iterations do not
+// converge on spatial chains with light links: one step from rest is off by
+// 2.6e-2 (arm3d) and 0.42 (arm4_oblique) against the bound 2e-3 (200
+// iterations: 8.4e-3, 5.3e-2; 2000: 7.0e-7, 2.4e-7, a pass; 20000:
+// dWorldStep's 7.1e-9, 2.4e-7, the CFM bias). docs/engines.md, ode;
+// tests/engines/ode/test_ode_spatial_figures.cpp.
+// bullet-rigid's default 10 sequential-impulse iterations likewise: 5.1e-3
+// (arm3d) and 0.386 (arm4_oblique); converged (more iterations, erp 0) it
+// leaves only an O(dt^4) term of the position update, 5.7e-11 and 6.3e-10
+// at dt 1e-3. docs/engines.md, bullet; tests/engines/bullet/rigid_spatial_test.cpp.
+bool known_disagreement(const Case& c) {
+  const bool maximal_default_solver = c.engine == "ode:quickstep" || c.engine == "bullet-rigid";
+  return maximal_default_solver && c.check == "one_step" && (c.model == "arm3d" || c.model == "arm4_oblique");
+}
+
 class Conformance : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Conformance, Check) {
@@ -54,7 +71,7 @@ TEST_P(Conformance, Check) {
   const CheckResult r = run_check(c.check, subject, arm);
   if (!std::isnan(r.residual)) RecordProperty("worst_residual", std::to_string(r.residual));
   if (r.status == "skip") GTEST_SKIP() << c.engine << ": " << r.detail;
-  EXPECT_EQ(r.status, "pass") << c.check << ": " << r.detail;
+  EXPECT_EQ(r.status, known_disagreement(c) ? "fail" : "pass") << c.check << ": " << r.detail;
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, Conformance, ::testing::ValuesIn(all_cases()), case_name);
