@@ -39,7 +39,7 @@ add_executable(conformance_tests
   conformance/test_conformance_catches.cpp)
 target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(conformance_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE})
-target_link_libraries(conformance_tests PRIVATE crossdyn_core crossdyn_conformance GTest::gtest_main
+target_link_libraries(conformance_tests PRIVATE crossdyn_core crossdyn_conformance fmt::fmt GTest::gtest_main
                                                 crossdyn_warnings)
 # Plugins are loaded at run time: build them first.
 foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)

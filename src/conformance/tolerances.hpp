@@ -126,10 +126,16 @@ inline double energy_tolerance(const EngineInfo& info) {
 // difference is round-off of link-length sized coordinates.
 inline double kinematics_tolerance(const EngineInfo& info) {
   switch (engine_class(info)) {
-    // measured 5.0e-16 (the out-of-tree example's own kinematics, arm4_oblique): 100x
+    // Forward kinematics is a product of a few rotations: nothing but
+    // round-off, so each class's bound is ~100x its worst measured figure
+    // over the five conformance models (tip position [m] and Jacobian):
+    // reduced float64 1.1e-15 (bullet), 7.4e-16 (mujoco), 5.0e-16 (the
+    // out-of-tree example); float32 4.9e-7 (bullet-f32, its float epsilon
+    // 6e-8 times a few operations); maximal 1.1e-15 (ODE), 7.9e-16
+    // (bullet-rigid): their body poses are float64 too.
     case EngineClass::reduced_float64: return 5e-14 * tolerance_scale();
-    case EngineClass::float32: return 1e-4 * tolerance_scale();
-    case EngineClass::maximal: return 1e-12 * tolerance_scale();
+    case EngineClass::float32: return 5e-5 * tolerance_scale();
+    case EngineClass::maximal: return 1e-13 * tolerance_scale();
   }
   return 0.0;
 }

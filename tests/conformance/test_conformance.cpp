@@ -5,6 +5,7 @@
 // carrying the engine's own reason, never a silent pass. Set
 // CROSSDYN_TOLERANCE_SCALE=0 to make every numeric check fail and print its
 // measured residual.
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
 #include "conformance/suite.hpp"
@@ -54,7 +55,7 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.engine << " on " << c.m
 // leaves only an O(dt^4) term of the position update, 5.7e-11 and 6.3e-10
 // at dt 1e-3. docs/engines.md, bullet; tests/engines/bullet/rigid_spatial_test.cpp.
 bool known_disagreement(const Case& c) {
-  const bool maximal_default_solver = c.engine == "ode:quickstep" || c.engine == "bullet-rigid";
+  const bool maximal_default_solver = c.engine == "ode:quickstep" || c.engine.rfind("bullet-rigid", 0) == 0;
   return maximal_default_solver && c.check == "one_step" && (c.model == "arm3d" || c.model == "arm4_oblique");
 }
 
@@ -69,7 +70,9 @@ TEST_P(Conformance, Check) {
                           return Registry::instance().create(EngineId::parse(c.engine), arm, config);
                         }};
   const CheckResult r = run_check(c.check, subject, arm);
-  if (!std::isnan(r.residual)) RecordProperty("worst_residual", std::to_string(r.residual));
+  if (!std::isnan(r.residual))
+    RecordProperty("worst_residual",
+                   fmt::format("{:.3g}", r.residual));  // to_string would print 1e-15 as 0.000000
   if (r.status == "skip") GTEST_SKIP() << c.engine << ": " << r.detail;
   EXPECT_EQ(r.status, known_disagreement(c) ? "fail" : "pass") << c.check << ": " << r.detail;
 }
