@@ -70,9 +70,10 @@ Json describe_engine(const EngineSpec& e, const Arm& arm) {
           {"capabilities", results::to_json(engine->capabilities())}};
 }
 
-Json thresholds_json(const ScenarioSpec& s) {
+// The bounds on one model (its "MODEL/KEY" entries in place of KEY).
+Json thresholds_json(const ScenarioSpec& s, const std::string& model) {
   Json t = Json::object();
-  for (const auto& [metric, by_engine] : s.thresholds) t[metric] = by_engine;
+  for (const auto& [metric, by_engine] : thresholds_on(s, model)) t[metric] = by_engine;
   return t;
 }
 
@@ -133,7 +134,7 @@ void add_checks(const ScenarioSpec& s, const std::string& model, const EngineSpe
   for (const MetricInfo& info : s.type->metrics) {
     const std::string& metric = info.name;
     if (!info.checkable) continue;
-    const std::optional<double> bound = threshold_for(s, metric, e);
+    const std::optional<double> bound = threshold_for(s, metric, e, model);
     if (!bound) continue;
     if (status == kUnsupported) {
       add(metric, nullptr, *bound, "skip", reason);
@@ -343,7 +344,7 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
               {"model", model},
               {"params", params},
               {"param_units", s.scenario->param_units()},
-              {"thresholds", thresholds_json(s)},
+              {"thresholds", thresholds_json(s, model)},
               {"metric_info", metric_info_json(*s.type)},
               {"headline", s.type->headline},
               {"volatile", volatile_json(*s.type)},

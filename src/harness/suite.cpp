@@ -159,7 +159,7 @@ std::vector<std::string> read_scenario_models(const Reader& r, const YAML::Node&
 }
 
 Thresholds read_thresholds(const Reader& r, const YAML::Node& t, const std::string& at,
-                           const ScenarioType& type) {
+                           const ScenarioType& type, const std::vector<std::string>& models) {
   if (!t.IsMap()) r.fail(t, at + ".thresholds", "must map metric names to bounds");
   Thresholds out;
   for (const auto& kv : t) {
@@ -178,8 +178,21 @@ Thresholds read_thresholds(const Reader& r, const YAML::Node& t, const std::stri
       return r.number(v, f);
     };
     if (kv.second.IsMap()) {
-      for (const auto& ev : kv.second)
-        out[metric][ev.first.as<std::string>()] = bound(ev.second, field + "." + ev.first.as<std::string>());
+      for (const auto& ev : kv.second) {
+        const std::string key = ev.first.as<std::string>();
+        // "MODEL/KEY": a bound for one of this scenario's models only.
+        if (const auto slash = key.find('/'); slash != std::string::npos) {
+          const std::string model = key.substr(0, slash);
+          if (std::find(models.begin(), models.end(), model) == models.end()) {
+            std::string list;
+            for (const std::string& m : models) list += (list.empty() ? "" : ", ") + m;
+            r.fail(ev.first, field + "." + key,
+                   "'" + model + "' is not a model of this scenario (" + list + ")");
+          }
+          if (slash + 1 == key.size()) r.fail(ev.first, field + "." + key, "an engine key must follow '/'");
+        }
+        out[metric][key] = bound(ev.second, field + "." + key);
+      }
     } else {
       out[metric]["default"] = bound(kv.second, field);
     }
@@ -260,15 +273,30 @@ Suite load_suite(const std::string& path) {
     input.allow(kCommonScenarioKeys);
     sc.scenario = sc.type->parse(input);
     input.finish();
-    if (const YAML::Node t = s["thresholds"]) sc.thresholds = read_thresholds(r, t, at, *sc.type);
+    if (const YAML::Node t = s["thresholds"]) sc.thresholds = read_thresholds(r, t, at, *sc.type, sc.models);
     suite.scenarios.push_back(std::move(sc));
   }
   return suite;
 }
 
-std::optional<double> threshold_for(const ScenarioSpec& s, const std::string& metric, const EngineSpec& e) {
-  const auto it = s.thresholds.find(metric);
-  if (it == s.thresholds.end()) return std::nullopt;
+Thresholds thresholds_on(const ScenarioSpec& s, const std::string& model) {
+  Thresholds out;
+  const std::string prefix = model + "/";
+  for (const auto& [metric, by_key] : s.thresholds) {
+    std::map<std::string, double>& m = out[metric];
+    for (const auto& [key, bound] : by_key)
+      if (key.find('/') == std::string::npos) m.emplace(key, bound);
+    for (const auto& [key, bound] : by_key)
+      if (key.rfind(prefix, 0) == 0) m[key.substr(prefix.size())] = bound;
+  }
+  return out;
+}
+
+std::optional<double> threshold_for(const ScenarioSpec& s, const std::string& metric, const EngineSpec& e,
+                                    const std::string& model) {
+  const Thresholds on = thresholds_on(s, model);
+  const auto it = on.find(metric);
+  if (it == on.end()) return std::nullopt;
   const std::string name = e.id.substr(0, e.id.find(':'));
   for (const std::string& key : {e.label, e.id, name, std::string("default")}) {
     const auto b = it->second.find(key);

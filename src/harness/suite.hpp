@@ -15,7 +15,9 @@
 namespace crossdyn::harness {
 
 // metric -> engine key -> bound. Engine keys are tried in the order: label,
-// canonical id, engine name, "default". A check passes when measured <= bound.
+// canonical id, engine name, "default"; each first as "MODEL/KEY" (a bound
+// for that model only, MODEL one of the scenario's models), then as KEY.
+// A check passes when measured <= bound.
 using Thresholds = std::map<std::string, std::map<std::string, double>>;
 
 struct ScenarioSpec {
@@ -48,7 +50,11 @@ struct Suite {
 // not have are kept: the run reports them missing.
 Suite load_suite(const std::string& path);
 
-// The threshold for (metric, engine), if the suite sets one.
-std::optional<double> threshold_for(const ScenarioSpec& s, const std::string& metric, const EngineSpec& e);
+// The threshold for (metric, engine) on `model`, if the suite sets one.
+std::optional<double> threshold_for(const ScenarioSpec& s, const std::string& metric, const EngineSpec& e,
+                                    const std::string& model);
+// The bounds that apply on `model`: metric -> engine key -> bound, the
+// model's "MODEL/KEY" entries in place of the plain KEY ones (NaN: none).
+Thresholds thresholds_on(const ScenarioSpec& s, const std::string& model);
 
 }  // namespace crossdyn::harness

@@ -35,6 +35,7 @@ class SuiteFile : public ::testing::Test {
   fs::path dir = fs::temp_directory_path() / ("crossdyn-suite-" + std::to_string(::getpid()));
   void SetUp() override { fs::create_directories(dir); }
   void TearDown() override { fs::remove_all(dir); }
+  std::string dir_path(const std::string& name) const { return (dir / name).string(); }
   std::string write(std::string text) {
     const std::string model = std::string(CROSSDYN_SOURCE_DIR) + "/models/arm3.yaml";
     text.replace(text.find("MODEL"), 5, model);
@@ -64,15 +65,54 @@ TEST_F(SuiteFile, LoadsAndResolvesThresholds) {
   EXPECT_EQ(s.engines[1].options.at("integrator"), "rk4");
   EXPECT_EQ(s.fingerprint.size(), 40u);
   const ScenarioSpec& sc = s.scenarios[0];
-  EXPECT_EQ(*threshold_for(sc, "trajectory_max_error", s.engines[0]), 1e-6);  // by engine name
-  EXPECT_EQ(*threshold_for(sc, "trajectory_max_error", s.engines[1]), 2e-6);  // by label
-  EXPECT_FALSE(threshold_for(sc, "energy_drift_max", s.engines[0]));
+  EXPECT_EQ(*threshold_for(sc, "trajectory_max_error", s.engines[0], "arm3"), 1e-6);  // by engine name
+  EXPECT_EQ(*threshold_for(sc, "trajectory_max_error", s.engines[1], "arm3"), 2e-6);  // by label
+  EXPECT_FALSE(threshold_for(sc, "energy_drift_max", s.engines[0], "arm3"));
 }
 
 TEST_F(SuiteFile, NoneMeansReportWithoutChecking) {
   const Suite s = load_suite(write(good_with("analytic: 1.0e-6", "analytic: none")));
-  EXPECT_FALSE(threshold_for(s.scenarios[0], "trajectory_max_error", s.engines[0]));
-  EXPECT_EQ(*threshold_for(s.scenarios[0], "trajectory_max_error", s.engines[1]), 2e-6);
+  EXPECT_FALSE(threshold_for(s.scenarios[0], "trajectory_max_error", s.engines[0], "arm3"));
+  EXPECT_EQ(*threshold_for(s.scenarios[0], "trajectory_max_error", s.engines[1], "arm3"), 2e-6);
+}
+
+// "MODEL/KEY" bounds one model only; the plain key still bounds the others,
+// and a model the scenario does not run on is an error naming the line.
+TEST_F(SuiteFile, PerModelThresholds) {
+  const std::string models = std::string(CROSSDYN_SOURCE_DIR) + "/models/";
+  const std::string text = "models: [" + models + "arm3.yaml, " + models + "arm3d.yaml]\n" +
+                           R"(engines: [analytic:rk4, analytic:euler]
+scenarios:
+  - type: free_swing
+    q0: [0.1, 0.2, 0.3]
+    thresholds:
+      trajectory_max_error: {default: 1.0e-3, arm3d/default: 4.0e-3, analytic: 1.0e-6, arm3d/analytic:euler: none}
+)";
+  std::ofstream(dir_path("pm.yaml")) << text;
+  const Suite s = load_suite(dir_path("pm.yaml"));
+  const ScenarioSpec& sc = s.scenarios[0];
+  // analytic:rk4 by name on both models (arm3d/default comes after the name).
+  EXPECT_EQ(*threshold_for(sc, "trajectory_max_error", s.engines[0], "arm3"), 1e-6);
+  EXPECT_EQ(*threshold_for(sc, "trajectory_max_error", s.engines[0], "arm3d"), 1e-6);
+  // analytic:euler: by name on arm3, `none` by id on arm3d.
+  EXPECT_EQ(*threshold_for(sc, "trajectory_max_error", s.engines[1], "arm3"), 1e-6);
+  EXPECT_FALSE(threshold_for(sc, "trajectory_max_error", s.engines[1], "arm3d"));
+  const Thresholds on3d = thresholds_on(sc, "arm3d");
+  EXPECT_EQ(on3d.at("trajectory_max_error").at("default"), 4e-3);
+  EXPECT_EQ(thresholds_on(sc, "arm3").at("trajectory_max_error").at("default"), 1e-3);
+  EXPECT_EQ(thresholds_on(sc, "arm3").at("trajectory_max_error").count("analytic:euler"), 0u);
+
+  std::string bad = text;
+  bad.replace(bad.find("arm3d/default"), 13, "arm2/default");
+  std::ofstream(dir_path("bad.yaml")) << bad;
+  try {
+    load_suite(dir_path("bad.yaml"));
+    ADD_FAILURE() << "arm2/default accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("bad.yaml:7: scenarios.free_swing.thresholds.trajectory_max_error.arm2/default: "
+                          "'arm2' is not a model of this scenario (arm3, arm3d)"));
+  }
 }
 
 TEST_F(SuiteFile, UnknownKeyNamesTheLine) {
