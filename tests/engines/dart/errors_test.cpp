@@ -1,11 +1,13 @@
 // DART failures become crossdyn exceptions, never an abort of the process,
 // and nothing DART prints reaches stdout (it carries CSV results).
 #include <gtest/gtest.h>
+#include <pthread.h>
 #include <unistd.h>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/RevoluteJoint.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -104,7 +106,12 @@ TEST(DartErrors, AnAbortedEngineRefusesEveryCall) {
   auto dart = make_dart(arm3());
   const Vector zero = Vector::Zero(3);
   dart->set_state(zero, Vector::Constant(3, 1e200));
+  sigset_t before, after;
+  pthread_sigmask(SIG_BLOCK, nullptr, &before);
   EXPECT_THROW(dart->step(zero), EngineError);
+  pthread_sigmask(SIG_BLOCK, nullptr, &after);
+  for (int sig = 1; sig < NSIG; ++sig)
+    EXPECT_EQ(sigismember(&before, sig), sigismember(&after, sig)) << "signal " << sig << " mask changed";
   try {
     dart->inverse_dynamics(zero, zero, zero);
     FAIL() << "no exception";

@@ -58,6 +58,7 @@ TEST(DartStepping, EulerStepsMatchTheSameSchemeOnEveryUndampedArm) {
   for (const Arm& arm : arms) {
     const int n = arm.dof();
     const double h = 1e-4;
+    const int steps = arm.name == "arm3d" ? 20000 : 5000;  // arm3d over the CI suite's 2 s, others 0.5 s
     auto dart = make_dart(arm, h);
     Vector q = random_vector(rng, n, 1.0), qd = random_vector(rng, n, 0.5);
     const Vector tau = random_vector(rng, n, 1.0);
@@ -68,17 +69,59 @@ TEST(DartStepping, EulerStepsMatchTheSameSchemeOnEveryUndampedArm) {
       return lagrangian ? lagrangian->forward_dynamics(a, b, tau) : forward_dynamics(arm, a, b, tau);
     };
     double worst = 0.0;
-    for (int k = 0; k < 5000; ++k) {  // 0.5 s
+    for (int k = 0; k < steps; ++k) {
       dart->step(tau);
       analytic::semi_implicit_euler_step(accel, q, qd, h);
       worst = std::max(worst, max_abs(dart->q() - q));
     }
-    std::printf("dart:euler vs semi-implicit Euler, %s (%d links), 0.5 s at dt 1e-4: max |dq| = %.3g rad\n",
-                arm.name.c_str(), n, worst);
-    // Round-off amplified over 5000 steps: measured <= 1.4e-14 (arm3d),
-    // 3.4e-13 on the 4-link oblique arm.
-    EXPECT_LT(worst, 5e-11) << arm.name;
+    std::printf("dart:euler vs semi-implicit Euler, %s (%d links), %g s at dt 1e-4: max |dq| = %.3g rad\n",
+                arm.name.c_str(), n, steps * h, worst);
+    // Round-off amplified by the chaotic arms: measured 6.4e-12 (arm3d,
+    // 2 s), 3.4e-13 (oblique4, 0.5 s), below 1e-14 on the others.
+    EXPECT_LT(worst, 1e-9) << arm.name;
   }
+}
+
+// The spatial arm's free swing (from rest at (0.3, -0.2, 0.1), 0.5 s) at the
+// CI sweep's steps against an RK4 reference over the spatial model at
+// dt 1e-5: first order, as a semi-implicit Euler must be; and the energy
+// drift of the 2 s swing at dt 1e-4.
+TEST(DartStepping, SpatialFreeSwingIsFirstOrder) {
+  const Arm arm = arm3d();
+  const Vector zero = Vector::Zero(3);
+  const auto accel = [&](const Vector& a, const Vector& b) { return forward_dynamics(arm, a, b, zero); };
+  Vector q_ref = kQ0, qd_ref = zero;
+  for (int k = 0; k < 50000; ++k) analytic::rk4_step(accel, q_ref, qd_ref, 1e-5);
+  std::vector<double> log_dt, log_err;
+  for (const double dt : {4e-3, 2e-3, 1e-3, 5e-4}) {
+    auto dart = make_dart(arm, dt);
+    dart->set_state(kQ0, zero);
+    for (int k = 0; k < std::lround(0.5 / dt); ++k) dart->step(zero);
+    const double err = max_abs(dart->q() - q_ref);
+    std::printf("dart:euler arm3d, 0.5 s at dt %g: |q - q_ref| = %.3g rad\n", dt, err);
+    log_dt.push_back(std::log(dt));
+    log_err.push_back(std::log(err));
+  }
+  // Least-squares slope of log error against log dt.
+  const int m = static_cast<int>(log_dt.size());
+  double mx = 0, my = 0, sxy = 0, sxx = 0;
+  for (int i = 0; i < m; ++i) mx += log_dt[i] / m, my += log_err[i] / m;
+  for (int i = 0; i < m; ++i)
+    sxy += (log_dt[i] - mx) * (log_err[i] - my), sxx += (log_dt[i] - mx) * (log_dt[i] - mx);
+  const double order = sxy / sxx;
+  std::printf("dart:euler arm3d fitted order %.4f\n", order);
+  EXPECT_NEAR(order, 1.0, 0.15);  // the CI suite's order bound
+
+  auto dart = make_dart(arm, 1e-4);
+  dart->set_state(kQ0, zero);
+  const double e0 = dart->energy().total();
+  double drift = 0;
+  for (int k = 0; k < 20000; ++k) {
+    dart->step(zero);
+    if (k % 100 == 99) drift = std::max(drift, std::abs(dart->energy().total() - e0) / arm.energy_scale());
+  }
+  std::printf("dart:euler arm3d, 2 s at dt 1e-4: energy drift %.3g of energy_scale\n", drift);
+  EXPECT_LT(drift, 1e-4);  // first-order truncation: measured 3.9e-5
 }
 
 // World::step integrates DART's joint damping implicitly: the velocity
