@@ -16,6 +16,7 @@ add_executable(crossdyn-dart-tests
 target_include_directories(crossdyn-dart-tests PRIVATE ${adapter_dir} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(crossdyn-dart-tests PRIVATE GTest::gtest_main crossdyn_core dart crossdyn_warnings)
 target_compile_definitions(crossdyn-dart-tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}
-                           CROSSDYN_DART_PLUGIN="$<TARGET_FILE:crossdyn-dart>")
-add_dependencies(crossdyn-dart-tests crossdyn-dart crossdyn-analytic)
+                           CROSSDYN_DART_PLUGIN="$<TARGET_FILE:crossdyn-dart>"
+                           CROSSDYN_EXE="$<TARGET_FILE:crossdyn>")
+add_dependencies(crossdyn-dart-tests crossdyn crossdyn-dart crossdyn-analytic)
 gtest_discover_tests(crossdyn-dart-tests DISCOVERY_TIMEOUT 60)

@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <unistd.h>
+#include <dart/config.hpp>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/RevoluteJoint.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -14,6 +16,7 @@
 
 #include "dart_support.hpp"
 #include "dart_test_support.hpp"
+#include "support/run_command.hpp"
 
 namespace crossdyn::testing {
 namespace {
@@ -132,6 +135,47 @@ TEST(DartErrors, AbortOutsideDartStillAborts) {
 
 TEST(DartErrors, ExceptionsInsideCallDartBecomeEngineErrors) {
   EXPECT_THROW(dart_adapter::call_dart("x", [] { throw std::runtime_error("boom"); }), EngineError);
+}
+
+// Through the CLI: stdout carries nothing but the CSV, and `crossdyn
+// engines` names DART with its version and where the version comes from.
+TEST(DartCli, StdoutIsOnlyTheResults) {
+  const std::string model = std::string(CROSSDYN_SOURCE_DIR) + "/models/arm3_damped.yaml";
+  const CommandResult sim = run_crossdyn("simulate --model " + model +
+                                         " --engine dart --dt 1e-3 --duration 0.01 --q0 0.3,-0.2,0.1");
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  EXPECT_EQ(sim.err, "");
+  std::istringstream lines(sim.out);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "t,q1,q2,q3,qd1,qd2,qd3,T,U,E");
+  int rows = 0;
+  for (; std::getline(lines, line); ++rows) {
+    std::istringstream fields(line);
+    int n = 0;
+    for (std::string f; std::getline(fields, f, ','); ++n) {
+      std::size_t used = 0;
+      std::stod(f, &used);
+      EXPECT_EQ(used, f.size()) << line;
+    }
+    EXPECT_EQ(n, 10) << line;
+  }
+  EXPECT_EQ(rows, 11);  // t = 0, 0.001, ..., 0.01
+  const std::string input = ::testing::TempDir() + "dart-inverse-input.csv";
+  std::ofstream(input) << "q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3\n0.1,0.2,0.3,0.5,-0.7,0.9,1,2,3\n";
+  const CommandResult inv = run_crossdyn("inverse --model " + model + " --engine dart --input " + input);
+  ASSERT_EQ(inv.status, 0) << inv.err;
+  EXPECT_EQ(inv.out.substr(0, 15), "tau1,tau2,tau3\n");
+  EXPECT_EQ(std::count(inv.out.begin(), inv.out.end(), '\n'), 2);
+}
+
+TEST(DartCli, EnginesListsDartWithItsVersion) {
+  const CommandResult r = run_crossdyn("engines");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("dart:euler *"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("DART " DART_VERSION), std::string::npos) << r.out;
+  const CommandResult json = run_crossdyn("engines --json");
+  EXPECT_NE(json.out.find("\"version_source\": \"build\""), std::string::npos);
 }
 
 }  // namespace
