@@ -9,7 +9,8 @@
 #    at 2-3x the value measured (deterministic, so the margin only has to
 #    absorb round-off and library-version noise; a 2x regression fails).
 # "measured" figures are from `crossdyn validate suites/ci.yaml` on
-# 2026-12-13 (MuJoCo 2.2.2, Bullet 3.24, ODE 0.16.2).
+# 2026-12-13 (MuJoCo 2.2.2, Bullet 3.24, ODE 0.16.2; DART 6.12.1 added
+# 2026-12-14, its figures named below).
 name: ci
 model: ../models/arm3.yaml
 timeout: 120          # s per engine x scenario job; the slowest takes ~2 s
@@ -26,6 +27,7 @@ engines:
   - bullet-rigid      # btRigidBody + btHingeConstraint, maximal coordinates
   - ode:step
   - ode:quickstep
+  - dart:euler        # DART 6.12 World::step (semi-implicit Euler)
 
 scenarios:
   - name: inverse_dynamics
@@ -34,8 +36,9 @@ scenarios:
     seed: 1
     thresholds:
       # Round-off: measured <= 1.9e-15 relative for every float64 engine
-      # (1.4e-15 Bullet, derived from n + 1 forward solves); the contract's
-      # bar is 1e-12. float32 Bullet measured 7.9e-7: bound 1e-5.
+      # (1.4e-15 Bullet, derived from n + 1 forward solves; DART 1.3e-16
+      # torque, <= 4.8e-16 every term); the contract's bar is 1e-12.
+      # float32 Bullet measured 7.9e-7: bound 1e-5.
       torque_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
       mass_matrix_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
       bias_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
@@ -51,9 +54,9 @@ scenarios:
     thresholds:
       # RK4: measured 1.25e-12 rad, at the reference's own error (1.1e-12,
       # round-off amplified by the chaotic arm): bound 1e-10 (issue bar).
-      # Euler variants: first-order truncation, measured 4.5e-3 (euler) and
-      # 5.0e-3 (implicit): bound 1e-2. Maximal coordinates (ODE, Bullet
-      # rigid), measured 7.7e-4: bound 2e-3.
+      # Euler variants: first-order truncation, measured 4.5e-3 (euler, DART
+      # the same to all printed digits) and 5.0e-3 (implicit): bound 1e-2.
+      # Maximal coordinates (ODE, Bullet rigid), measured 7.7e-4: bound 2e-3.
       trajectory_max_error:
         default: 1.0e-2
         analytic:rk4: 1.0e-10
@@ -63,7 +66,7 @@ scenarios:
         ode: 2.0e-3
         bullet-rigid: 2.0e-3
       # |E - E0| / energy_scale. RK4 and rnea: round-off, measured 3.4e-14:
-      # bound 1e-11. Euler variants measured 1.3e-3: 3e-3. Maximal
+      # bound 1e-11. Euler variants (DART too) measured 1.3e-3: 3e-3. Maximal
       # coordinates measured 1.5e-4: 4e-4.
       energy_drift_max:
         default: 3.0e-3
@@ -86,7 +89,8 @@ scenarios:
     torque_frequency: [0.7, 1.3, 2.1]    # Hz
     thresholds:
       # RK4 measured 3.9e-12 rad (reference's own error 7.9e-14): 1e-10.
-      # Euler variants 6.3e-3, implicit 3.1e-3: 1.5e-2. Maximal 2.6e-3: 6e-3.
+      # Euler variants (DART too) 6.3e-3, implicit 3.1e-3: 1.5e-2. Maximal
+      # 2.6e-3: 6e-3.
       trajectory_max_error:
         default: 1.5e-2
         analytic:rk4: 1.0e-10
@@ -96,7 +100,8 @@ scenarios:
         ode: 6.0e-3
         bullet-rigid: 6.0e-3
       # |E - E0 - W| / energy_scale, W the work of the held torques.
-      # RK4 measured 7.6e-13: 1e-10. Euler 2.8e-3, implicit 2.2e-3: 6e-3.
+      # RK4 measured 7.6e-13: 1e-10. Euler (DART too) 2.8e-3, implicit
+      # 2.2e-3: 6e-3.
       # Maximal 2.75e-4: 6e-4.
       work_energy_residual_max:
         default: 6.0e-3
@@ -117,7 +122,7 @@ scenarios:
     thresholds:
       # Without gravity the scale is the initial kinetic energy. RK4 and rnea:
       # round-off, measured 3.2e-14: 1e-11. Euler variants 7.2e-5 (f32),
-      # 6.7e-5: 2e-4. Maximal 1.2e-7: 1e-6.
+      # 6.7e-5 (DART too): 2e-4. Maximal 1.2e-7: 1e-6.
       energy_drift_max:
         default: 2.0e-4
         analytic:rk4: 1.0e-11
@@ -127,7 +132,7 @@ scenarios:
         ode: 1.0e-6
         bullet-rigid: 1.0e-6
       # |L - L0| / |L0| about the base. RK4 1.6e-14: 1e-11. Euler variants
-      # 4.9e-5: 1.5e-4. Maximal 8.8e-6: 3e-5.
+      # 4.9e-5 (DART 4.7e-5): 1.5e-4. Maximal 8.8e-6: 3e-5.
       momentum_drift_max:
         default: 1.5e-4
         analytic:rk4: 1.0e-11
@@ -145,11 +150,11 @@ scenarios:
     duration: 0.5
     sample_interval: 0.02
     engines: [analytic:euler, analytic:rk4, mujoco:euler, mujoco:rk4, mujoco:implicit, bullet:euler,
-              bullet:rk4, bullet-f32:euler, bullet-rigid, ode:step, ode:quickstep]
+              bullet:rk4, bullet-f32:euler, bullet-rigid, ode:step, ode:quickstep, dart:euler]
     thresholds:
       # |fitted order - expected order| from the log-log fit over the dts:
-      # measured <= 0.018 (Bullet rigid 0.982, ODE 0.986, RK4 4.004): 0.15
-      # fails an engine whose order is off by a sixth.
+      # measured <= 0.018 (Bullet rigid 0.982, ODE 0.986, RK4 4.004; DART
+      # 1.004): 0.15 fails an engine whose order is off by a sixth.
       convergence_order_error: 0.15
 
   - name: integrator_matched
@@ -160,7 +165,8 @@ scenarios:
     duration: 1.0
     thresholds:
       # Same scheme, same dt: only round-off separates engine and model.
-      # Measured 5.9e-15 rad (Bullet), 4.1e-15 (MuJoCo): 1e-12. Single
+      # Measured 5.9e-15 rad (Bullet), 4.1e-15 (MuJoCo), 3.6e-15 (DART,
+      # energy 3.2e-15): 1e-12. Single
       # precision measured 2.5e-6: 2e-5. Engines without a matching scheme
       # (implicit, velocity-level solvers) are skipped with that reason.
       matched_trajectory_max_error: {default: 1.0e-12, bullet-f32: 2.0e-5}
