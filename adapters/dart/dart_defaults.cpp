@@ -7,19 +7,21 @@
 #include <dart/constraint/JointLimitConstraint.hpp>
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/RevoluteJoint.hpp>
-#include <dart/dynamics/Skeleton.hpp>
-#include <dart/simulation/World.hpp>
 
 #include <cxxabi.h>
 
 #include <cstdlib>
+#include <functional>
 #include <memory>
 #include <typeinfo>
+#include <vector>
 
 #include "dart_support.hpp"
 
 namespace crossdyn::dart_adapter {
 namespace {
+
+using dart::dynamics::Joint;
 
 std::string demangled(const std::type_info& t) {
   int status = 0;
@@ -28,79 +30,115 @@ std::string demangled(const std::type_info& t) {
   return status == 0 && name ? name.get() : t.name();
 }
 
-Defaults read_defaults() {
-  using namespace dart;
-  Defaults d;
-  auto world = simulation::World::create("defaults");
-  d.time_step = world->getTimeStep();
-  d.world_gravity = world->getGravity();
-  constraint::ConstraintSolver* solver = world->getConstraintSolver();
-  d.constraint_solver = demangled(typeid(*solver));
-  d.lcp_solver = d.lcp_secondary = "none";
-  if (auto* boxed = dynamic_cast<constraint::BoxedLcpConstraintSolver*>(solver)) {
-    if (boxed->getBoxedLcpSolver()) d.lcp_solver = boxed->getBoxedLcpSolver()->getType();
-    if (boxed->getSecondaryBoxedLcpSolver()) d.lcp_secondary = boxed->getSecondaryBoxedLcpSolver()->getType();
+std::string vec3(const Eigen::Vector3d& v) {
+  return format_exact(v[0]) + " " + format_exact(v[1]) + " " + format_exact(v[2]);
+}
+std::string on_off(bool b) { return b ? "on" : "off"; }
+
+std::string actuator_name(Joint::ActuatorType type) {
+  switch (type) {
+    case Joint::FORCE: return "FORCE";
+    case Joint::PASSIVE: return "PASSIVE";
+    case Joint::SERVO: return "SERVO";
+    case Joint::MIMIC: return "MIMIC";
+    case Joint::ACCELERATION: return "ACCELERATION";
+    case Joint::VELOCITY: return "VELOCITY";
+    case Joint::LOCKED: return "LOCKED";
   }
-  d.collision_detector = solver->getCollisionDetector() ? solver->getCollisionDetector()->getType() : "none";
+  return "unknown (" + std::to_string(static_cast<int>(type)) + ")";
+}
 
-  auto skeleton = dynamics::Skeleton::create("defaults");
-  d.skeleton_gravity = skeleton->getGravity();
-  d.self_collision_check = skeleton->isEnabledSelfCollisionCheck();
-  d.mobile = skeleton->isMobile();
-  auto [joint, body] = skeleton->createJointAndBodyNodePair<dynamics::RevoluteJoint>();
-  d.gravity_mode = body->getGravityMode();
-  d.collidable = body->isCollidable();
-  d.mass = body->getMass();
-  d.moment = body->getInertia().getMoment();
-  d.com = body->getLocalCOM();
-  d.actuator_type = actuator_name(joint->getActuatorType());
-  d.limits_enforced = joint->areLimitsEnforced();
-  d.position_lower = joint->getPositionLowerLimit(0);
-  d.position_upper = joint->getPositionUpperLimit(0);
-  d.velocity_lower = joint->getVelocityLowerLimit(0);
-  d.velocity_upper = joint->getVelocityUpperLimit(0);
-  d.acceleration_lower = joint->getAccelerationLowerLimit(0);
-  d.acceleration_upper = joint->getAccelerationUpperLimit(0);
-  d.force_lower = joint->getForceLowerLimit(0);
-  d.force_upper = joint->getForceUpperLimit(0);
-  d.damping = joint->getDampingCoefficient(0);
-  d.spring_stiffness = joint->getSpringStiffness(0);
-  d.rest_position = joint->getRestPosition(0);
-  d.coulomb_friction = joint->getCoulombFriction(0);
+// One value when every entry agrees, else all of them, space-separated.
+std::string once_or_each(const std::vector<std::string>& v) {
+  bool same = true;
+  for (const std::string& x : v) same = same && x == v.front();
+  if (v.empty()) return "none";
+  if (same) return v.front();
+  std::string all;
+  for (const std::string& x : v) all += (all.empty() ? "" : " ") + x;
+  return all;
+}
 
-  d.contact_erp = constraint::ContactConstraint::getErrorReductionParameter();
-  d.contact_error_allowance = constraint::ContactConstraint::getErrorAllowance();
-  d.contact_max_erv = constraint::ContactConstraint::getMaxErrorReductionVelocity();
-  d.contact_cfm = constraint::ContactConstraint::getConstraintForceMixing();
-  d.limit_erp = constraint::JointLimitConstraint::getErrorReductionParameter();
-  d.limit_error_allowance = constraint::JointLimitConstraint::getErrorAllowance();
-  d.limit_max_erv = constraint::JointLimitConstraint::getMaxErrorReductionVelocity();
-  d.limit_cfm = constraint::JointLimitConstraint::getConstraintForceMixing();
-  return d;
+// A property of every joint's first (only) degree of freedom.
+std::string per_joint(const dart::dynamics::Skeleton& s, const std::function<std::string(const Joint&)>& f) {
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < s.getNumJoints(); ++i) v.push_back(f(*s.getJoint(i)));
+  return once_or_each(v);
+}
+std::string per_body(const dart::dynamics::Skeleton& s,
+                     const std::function<std::string(const dart::dynamics::BodyNode&)>& f) {
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < s.getNumBodyNodes(); ++i) v.push_back(f(*s.getBodyNode(i)));
+  return once_or_each(v);
 }
 
 }  // namespace
 
-const Defaults& defaults() {
-  static const Defaults d = [] {
-    Defaults out;
-    call_dart("dart: reading DART's defaults", [&] { out = read_defaults(); });
+Reading read_settings(const dart::simulation::World& world, const dart::dynamics::Skeleton& s) {
+  using namespace dart;
+  Reading r;
+  r.time_step = format_exact(world.getTimeStep());
+  r.gravity = vec3(world.getGravity());
+  r.skeleton_gravity = vec3(s.getGravity());
+  r.gravity_mode = per_body(s, [](const auto& b) { return on_off(b.getGravityMode()); });
+  r.collidable = per_body(s, [](const auto& b) { return on_off(b.isCollidable()); });
+  std::size_t shapes = 0;
+  for (std::size_t i = 0; i < s.getNumBodyNodes(); ++i) shapes += s.getBodyNode(i)->getNumShapeNodes();
+  r.shapes = shapes == 0 ? "none" : std::to_string(shapes) + " ShapeNodes";
+  r.masses = per_body(s, [](const auto& b) { return format_exact(b.getMass()); });
+  r.joint_damping = per_joint(s, [](const Joint& j) { return format_exact(j.getDampingCoefficient(0)); });
+  r.spring_stiffness = per_joint(s, [](const Joint& j) { return format_exact(j.getSpringStiffness(0)); });
+  r.rest_position = per_joint(s, [](const Joint& j) { return format_exact(j.getRestPosition(0)); });
+  r.coulomb_friction = per_joint(s, [](const Joint& j) { return format_exact(j.getCoulombFriction(0)); });
+  r.actuator_type = per_joint(s, [](const Joint& j) { return actuator_name(j.getActuatorType()); });
+  r.limit_enforcement = per_joint(s, [](const Joint& j) { return on_off(j.areLimitsEnforced()); });
+  r.position_limits = per_joint(s, [](const Joint& j) {
+    return format_exact(j.getPositionLowerLimit(0)) + " " + format_exact(j.getPositionUpperLimit(0));
+  });
+  r.velocity_limits = per_joint(s, [](const Joint& j) {
+    return format_exact(j.getVelocityLowerLimit(0)) + " " + format_exact(j.getVelocityUpperLimit(0));
+  });
+  r.acceleration_limits = per_joint(s, [](const Joint& j) {
+    return format_exact(j.getAccelerationLowerLimit(0)) + " " + format_exact(j.getAccelerationUpperLimit(0));
+  });
+  r.force_limits = per_joint(s, [](const Joint& j) {
+    return format_exact(j.getForceLowerLimit(0)) + " " + format_exact(j.getForceUpperLimit(0));
+  });
+  r.self_collision_check = on_off(s.isEnabledSelfCollisionCheck());
+  r.mobile = on_off(s.isMobile());
+
+  const constraint::ConstraintSolver* solver = world.getConstraintSolver();
+  std::string lcp = "none", fallback = "none";
+  if (const auto* boxed = dynamic_cast<const constraint::BoxedLcpConstraintSolver*>(solver)) {
+    if (boxed->getBoxedLcpSolver()) lcp = boxed->getBoxedLcpSolver()->getType();
+    if (boxed->getSecondaryBoxedLcpSolver()) fallback = boxed->getSecondaryBoxedLcpSolver()->getType();
+  }
+  r.constraint_solver = demangled(typeid(*solver)) + " (" + lcp + ", fallback " + fallback + ")";
+  r.collision_detector = solver->getCollisionDetector() ? solver->getCollisionDetector()->getType() : "none";
+
+  r.contact_erp = format_exact(constraint::ContactConstraint::getErrorReductionParameter());
+  r.contact_cfm = format_exact(constraint::ContactConstraint::getConstraintForceMixing());
+  r.contact_error_allowance = format_exact(constraint::ContactConstraint::getErrorAllowance());
+  r.contact_max_erv = format_exact(constraint::ContactConstraint::getMaxErrorReductionVelocity());
+  r.limit_erp = format_exact(constraint::JointLimitConstraint::getErrorReductionParameter());
+  r.limit_cfm = format_exact(constraint::JointLimitConstraint::getConstraintForceMixing());
+  r.limit_error_allowance = format_exact(constraint::JointLimitConstraint::getErrorAllowance());
+  r.limit_max_erv = format_exact(constraint::JointLimitConstraint::getMaxErrorReductionVelocity());
+  return r;
+}
+
+const Reading& defaults() {
+  static const Reading d = [] {
+    Reading out;
+    call_dart("dart: reading DART's defaults", [&] {
+      auto world = dart::simulation::World::create("defaults");
+      auto skeleton = dart::dynamics::Skeleton::create("defaults");
+      skeleton->createJointAndBodyNodePair<dart::dynamics::RevoluteJoint>();
+      out = read_settings(*world, *skeleton);
+    });
     return out;
   }();
   return d;
-}
-
-std::string actuator_name(int type) {
-  switch (type) {
-    case dart::dynamics::Joint::FORCE: return "FORCE";
-    case dart::dynamics::Joint::PASSIVE: return "PASSIVE";
-    case dart::dynamics::Joint::SERVO: return "SERVO";
-    case dart::dynamics::Joint::MIMIC: return "MIMIC";
-    case dart::dynamics::Joint::ACCELERATION: return "ACCELERATION";
-    case dart::dynamics::Joint::VELOCITY: return "VELOCITY";
-    case dart::dynamics::Joint::LOCKED: return "LOCKED";
-  }
-  return "unknown (" + std::to_string(type) + ")";
 }
 
 }  // namespace crossdyn::dart_adapter

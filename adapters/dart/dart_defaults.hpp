@@ -1,51 +1,53 @@
-// What DART 6.12 does when left alone, read at run time from freshly made
-// DART objects (a World, a Skeleton with one RevoluteJoint and BodyNode) and
-// from the constraint classes' process-wide parameters, for the defaults
-// audit in EngineInfo::settings. Nothing here is typed from memory.
+// The defaults audit's two columns, both read from DART at run time:
+// what the adapter's own World and Skeleton do (the value used) and what a
+// freshly made World and Skeleton with one RevoluteJoint do (DART's
+// default). Nothing here is typed from memory, so a setting the adapter
+// forgot to make shows up as "used = default".
 #pragma once
 
-#include <Eigen/Core>
+#include <dart/dynamics/Skeleton.hpp>
+#include <dart/simulation/World.hpp>
+
 #include <string>
 
 namespace crossdyn::dart_adapter {
 
-struct Defaults {
-  // World
-  double time_step = 0;            // [s]
-  Eigen::Vector3d world_gravity;   // [m/s²]
-  std::string constraint_solver;   // C++ type of World::getConstraintSolver()
-  std::string lcp_solver;          // BoxedLcpConstraintSolver: primary boxed LCP solver
-  std::string lcp_secondary;       // and the fallback ("none" if absent)
-  std::string collision_detector;  // getCollisionDetector()->getType()
-  // Skeleton
-  Eigen::Vector3d skeleton_gravity;  // [m/s²], before World::addSkeleton overwrites it
-  bool self_collision_check = false;
-  bool mobile = false;
-  // BodyNode
-  bool gravity_mode = false;
-  bool collidable = false;
-  double mass = 0;         // [kg]
-  Eigen::Matrix3d moment;  // [kg·m²] about the centre of mass
-  Eigen::Vector3d com;     // [m], body frame
-  // RevoluteJoint (dof 0)
-  std::string actuator_type;  // "FORCE", ...
-  bool limits_enforced = false;
-  double position_lower = 0, position_upper = 0;          // [rad]
-  double velocity_lower = 0, velocity_upper = 0;          // [rad/s]
-  double acceleration_lower = 0, acceleration_upper = 0;  // [rad/s²]
-  double force_lower = 0, force_upper = 0;                // [N·m]
-  double damping = 0;                                     // [N·m·s/rad]
-  double spring_stiffness = 0;                            // [N·m/rad]
-  double rest_position = 0;                               // [rad]
-  double coulomb_friction = 0;                            // [N·m]
-  // Constraint parameters (static in DART: shared by every world)
-  double contact_erp = 0, contact_error_allowance = 0, contact_max_erv = 0, contact_cfm = 0;
-  double limit_erp = 0, limit_error_allowance = 0, limit_max_erv = 0, limit_cfm = 0;
+// Every physics-changing setting, formatted as the audit prints it
+// (numbers to 17 digits). Per-joint and per-body values are printed once
+// when all agree, else one per joint, base to tip.
+struct Reading {
+  std::string time_step;            // [s]
+  std::string gravity;              // [m/s²], the world's
+  std::string skeleton_gravity;     // [m/s²], the skeleton's own
+  std::string gravity_mode;         // BodyNode::getGravityMode
+  std::string collidable;           // BodyNode::isCollidable
+  std::string shapes;               // ShapeNodes on the bodies ("none" or a count)
+  std::string masses;               // [kg]
+  std::string joint_damping;        // [N·m·s/rad]
+  std::string spring_stiffness;     // [N·m/rad]
+  std::string rest_position;        // [rad]
+  std::string coulomb_friction;     // [N·m]
+  std::string actuator_type;        // "FORCE", ...
+  std::string limit_enforcement;    // "on" / "off"
+  std::string position_limits;      // "lower upper" [rad]
+  std::string velocity_limits;      // [rad/s]
+  std::string acceleration_limits;  // [rad/s²]
+  std::string force_limits;         // [N·m]
+  std::string self_collision_check;
+  std::string mobile;
+  std::string constraint_solver;  // type, primary and fallback LCP solvers
+  std::string collision_detector;
+  // Process-wide in DART (static members): the same in both columns.
+  std::string contact_erp, contact_cfm, contact_error_allowance, contact_max_erv;
+  std::string limit_erp, limit_cfm, limit_error_allowance, limit_max_erv;
 };
 
-// Read once per process (the first call builds the fresh objects).
-const Defaults& defaults();
+// What `world` and `skeleton` do now. Call inside call_dart.
+Reading read_settings(const dart::simulation::World& world, const dart::dynamics::Skeleton& skeleton);
 
-std::string actuator_name(int type);
+// read_settings of a fresh World and a fresh Skeleton (one RevoluteJoint and
+// BodyNode, not added to the world, so its gravity is its own), read once
+// per process.
+const Reading& defaults();
 
 }  // namespace crossdyn::dart_adapter

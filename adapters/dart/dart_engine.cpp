@@ -46,13 +46,6 @@ using Matrix = Eigen::MatrixXd;
 constexpr const char* kName = "dart";
 constexpr const char* kVariant = "euler";
 
-std::string vec3(const Eigen::Vector3d& v) {
-  return format_exact(v[0]) + " " + format_exact(v[1]) + " " + format_exact(v[2]);
-}
-std::string vec3(const std::array<double, 3>& v) { return vec3(Eigen::Vector3d(v[0], v[1], v[2])); }
-std::string on_off(bool b) { return b ? "on" : "off"; }
-std::string range(double lo, double hi) { return format_exact(lo) + " " + format_exact(hi); }
-
 class DartEngine final : public Engine {
  public:
   DartEngine(const Arm& arm, const EngineConfig& config) : Engine(arm, config) {
@@ -72,7 +65,6 @@ class DartEngine final : public Engine {
   }
 
   EngineInfo info() const override {
-    const Defaults& d = defaults();
     EngineInfo i;
     i.name = kName;
     i.variant = kVariant;
@@ -86,73 +78,66 @@ class DartEngine final : public Engine {
     // Measured: undamped, World::step is analytic:euler to round-off; with
     // damping it is not (implicit damping), as for MuJoCo's Euler.
     if (!arm().has_damping()) i.matched_integrator = "euler";
-    std::string damping;
-    for (double x : damping_) damping += (damping.empty() ? "" : " ") + format_exact(x);
+    // Both columns read from DART: this engine's world and stepping
+    // skeleton, and fresh ones.
+    const Reading& d = defaults();
+    Reading u;
+    // Getters only: safe even on an engine that DART aborted in.
+    call_dart(std::string(kName) + ": reading the settings", [&] { u = read_settings(*world_, *stepping_); });
     const std::string inert = "inert: the constraint solver never has a constraint (see constraint_solver)";
     i.settings = {
         {"integrator", "semi-implicit Euler (World::step)", "semi-implicit Euler (World::step)",
          "DART 6.12's only stepper: computeForwardDynamics, qd += h qdd, constraint impulses, q += h qd"},
-        {"time_step", format_exact(dt()), format_exact(d.time_step),
+        {"time_step", u.time_step, d.time_step,
          "s, World::setTimeStep from --dt; World::addSkeleton gives the skeleton the world's"},
-        {"gravity", vec3(arm().gravity), vec3(d.world_gravity),
+        {"gravity", u.gravity, d.gravity,
          "m/s², World::setGravity from the model; World::addSkeleton overwrites the skeleton's own "
          "(default " +
-             vec3(d.skeleton_gravity) + ") with the world's"},
-        {"gravity_mode", on_off(true), on_off(d.gravity_mode), "BodyNode::setGravityMode, every link"},
-        {"joint_damping", damping, format_exact(d.damping),
+             d.skeleton_gravity + ") with the world's"},
+        {"gravity_mode", u.gravity_mode, d.gravity_mode, "BodyNode::setGravityMode, every link"},
+        {"joint_damping", u.joint_damping, d.joint_damping,
          "N·m·s/rad per joint, the model's, as DART's joint damping coefficient: a joint force -d qd that "
          "World::step integrates implicitly ((M + h D) qdd = tau - C qd - G - D qd); queries add -D qd "
          "explicitly instead"},
-        {"spring_stiffness", "0", format_exact(d.spring_stiffness), "N·m/rad, joint springs"},
-        {"rest_position", "0", format_exact(d.rest_position), "rad, of the joint springs"},
-        {"coulomb_friction", "0", format_exact(d.coulomb_friction),
+        {"spring_stiffness", u.spring_stiffness, d.spring_stiffness, "N·m/rad, joint springs"},
+        {"rest_position", u.rest_position, d.rest_position, "rad, of the joint springs"},
+        {"coulomb_friction", u.coulomb_friction, d.coulomb_friction,
          "N·m, dry joint friction (a JointCoulombFrictionConstraint when nonzero)"},
         {"armature", "none", "none", "rotor inertia: DART 6.12's joints have no such property"},
-        {"actuator_type", "FORCE", d.actuator_type,
+        {"actuator_type", u.actuator_type, d.actuator_type,
          "tau is each joint's command, clipped to the force limits; World::step clears the commands after "
          "every step, so they are set before each"},
-        {"limit_enforcement", on_off(false), on_off(d.limits_enforced),
+        {"limit_enforcement", u.limit_enforcement, d.limit_enforcement,
          "Joint::setLimitEnforcement: when on, position and velocity limits become JointLimitConstraints"},
-        {"position_limits", range(-INFINITY, INFINITY), range(d.position_lower, d.position_upper), "rad"},
-        {"velocity_limits", range(-INFINITY, INFINITY), range(d.velocity_lower, d.velocity_upper),
-         "rad/s; enforced only with limit_enforcement"},
-        {"acceleration_limits", range(-INFINITY, INFINITY), range(d.acceleration_lower, d.acceleration_upper),
-         "rad/s²; clip ACCELERATION-actuator commands only"},
-        {"force_limits", range(-INFINITY, INFINITY), range(d.force_lower, d.force_upper),
-         "N·m; GenericJoint::setCommand clips the torque to them"},
-        {"collision_shapes", "none", "none until ShapeNodes are added",
-         "no ShapeNode on any link: the collision detector (" + d.collision_detector +
-             ") finds nothing; BodyNode collidable flag left at " + on_off(d.collidable)},
-        {"self_collision_check", on_off(false), on_off(d.self_collision_check),
+        {"position_limits", u.position_limits, d.position_limits, "rad, lower upper"},
+        {"velocity_limits", u.velocity_limits, d.velocity_limits,
+         "rad/s, lower upper; enforced only with limit_enforcement"},
+        {"acceleration_limits", u.acceleration_limits, d.acceleration_limits,
+         "rad/s², lower upper; clip ACCELERATION-actuator commands only"},
+        {"force_limits", u.force_limits, d.force_limits,
+         "N·m, lower upper; GenericJoint::setCommand clips the torque to them"},
+        {"collision_shapes", u.shapes, d.shapes,
+         "ShapeNodes on the links: with none the collision detector (" + u.collision_detector +
+             ") finds nothing; BodyNode collidable flag left at " + u.collidable},
+        {"self_collision_check", u.self_collision_check, d.self_collision_check,
          "Skeleton::setSelfCollisionCheck"},
-        {"mobile", on_off(true), on_off(d.mobile),
-         "Skeleton::setMobile: an immobile skeleton is not stepped"},
-        {"constraint_solver",
-         d.constraint_solver + " (" + d.lcp_solver + ", fallback " + d.lcp_secondary + ")",
-         d.constraint_solver + " (" + d.lcp_solver + ", fallback " + d.lcp_secondary + ")",
+        {"mobile", u.mobile, d.mobile, "Skeleton::setMobile: an immobile skeleton is not stepped"},
+        {"constraint_solver", u.constraint_solver, d.constraint_solver,
          "inert: no contacts, no enforced limits and no Coulomb friction, so it never has a constraint to "
          "solve (tests/engines/dart checks it stays empty)"},
-        {"contact_erp", format_exact(d.contact_erp), format_exact(d.contact_erp),
-         "ContactConstraint error reduction; " + inert},
-        {"contact_cfm", format_exact(d.contact_cfm), format_exact(d.contact_cfm),
-         "ContactConstraint constraint force mixing; " + inert},
-        {"contact_error_allowance", format_exact(d.contact_error_allowance),
-         format_exact(d.contact_error_allowance), "m; " + inert},
-        {"contact_max_error_reduction_velocity", format_exact(d.contact_max_erv),
-         format_exact(d.contact_max_erv), "m/s; " + inert},
-        {"joint_limit_erp", format_exact(d.limit_erp), format_exact(d.limit_erp),
-         "JointLimitConstraint error reduction; " + inert},
-        {"joint_limit_cfm", format_exact(d.limit_cfm), format_exact(d.limit_cfm), inert},
-        {"joint_limit_error_allowance", format_exact(d.limit_error_allowance),
-         format_exact(d.limit_error_allowance), "rad; " + inert},
-        {"joint_limit_max_error_reduction_velocity", format_exact(d.limit_max_erv),
-         format_exact(d.limit_max_erv), "rad/s; " + inert},
+        {"contact_erp", u.contact_erp, d.contact_erp, "ContactConstraint error reduction; " + inert},
+        {"contact_cfm", u.contact_cfm, d.contact_cfm, "ContactConstraint constraint force mixing; " + inert},
+        {"contact_error_allowance", u.contact_error_allowance, d.contact_error_allowance, "m; " + inert},
+        {"contact_max_error_reduction_velocity", u.contact_max_erv, d.contact_max_erv, "m/s; " + inert},
+        {"joint_limit_erp", u.limit_erp, d.limit_erp, "JointLimitConstraint error reduction; " + inert},
+        {"joint_limit_cfm", u.limit_cfm, d.limit_cfm, inert},
+        {"joint_limit_error_allowance", u.limit_error_allowance, d.limit_error_allowance, "rad; " + inert},
+        {"joint_limit_max_error_reduction_velocity", u.limit_max_erv, d.limit_max_erv, "rad/s; " + inert},
         {"split_impulse", "none", "none", "DART 6.12's constraint solver has no split impulse"},
         {"sleeping", "none", "none", "DART 6.12 has no body deactivation"},
-        {"inertia", "the model's cuboid, centre of mass (a/2, 0, 0)",
-         "mass " + format_exact(d.mass) + " kg, moment diag " + vec3(Eigen::Vector3d(d.moment.diagonal())) +
-             " kg·m², centre of mass " + vec3(d.com),
-         "BodyNode::setInertia, about the centre of mass in the link frame"},
+        {"masses", u.masses, d.masses,
+         "kg, per link; BodyNode::setInertia with the cuboid's moments about the centre of mass (a/2, 0, 0) "
+         "in the link frame (DART's default: 1 kg, identity moment, centre of mass at the origin)"},
     };
     return i;
   }

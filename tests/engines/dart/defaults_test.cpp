@@ -74,6 +74,8 @@ TEST(DartDefaults, AuditListsEachDefaultReadFromAFreshObject) {
        format_exact(joint->getForceLowerLimit(0)) + " " + format_exact(joint->getForceUpperLimit(0))},
       {"self_collision_check", "off", fresh->isEnabledSelfCollisionCheck() ? "on" : "off"},
       {"mobile", "on", fresh->isMobile() ? "on" : "off"},
+      {"masses", "2 1.5 1", format_exact(body->getMass())},
+      {"collision_shapes", "none", body->getNumShapeNodes() == 0 ? "none" : "?"},
       {"contact_erp", format_exact(dart::constraint::ContactConstraint::getErrorReductionParameter()),
        format_exact(dart::constraint::ContactConstraint::getErrorReductionParameter())},
       {"contact_cfm", format_exact(dart::constraint::ContactConstraint::getConstraintForceMixing()),
@@ -104,7 +106,7 @@ TEST(DartDefaults, AuditListsEachDefaultReadFromAFreshObject) {
   for (const char* name :
        {"integrator", "armature", "acceleration_limits", "collision_shapes", "constraint_solver",
         "contact_error_allowance", "contact_max_error_reduction_velocity", "joint_limit_error_allowance",
-        "joint_limit_max_error_reduction_velocity", "split_impulse", "sleeping", "inertia"})
+        "joint_limit_max_error_reduction_velocity", "split_impulse", "sleeping"})
     EXPECT_NE(find_setting(info, name), nullptr) << name;
   EXPECT_NE(find_setting(info, "constraint_solver")->engine_default.find("BoxedLcpConstraintSolver"),
             std::string::npos);
