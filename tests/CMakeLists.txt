@@ -15,8 +15,11 @@ add_executable(foundation_tests
   analytic/test_lagrangian_properties.cpp
   analytic/test_closed_form.cpp
   analytic/test_sympy_reference.cpp
+  analytic/test_spatial_contract.cpp
+  analytic/test_analytic_engine.cpp
   analytic/test_integrators.cpp
   model/test_model_file.cpp
+  model/test_model_axis.cpp
   cli/test_cli_dynamics.cpp
   cli/test_cli_info.cpp)
 target_include_directories(foundation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -36,7 +39,8 @@ add_executable(conformance_tests
   conformance/test_conformance_catches.cpp)
 target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(conformance_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE})
-target_link_libraries(conformance_tests PRIVATE crossdyn_core GTest::gtest_main crossdyn_warnings)
+target_link_libraries(conformance_tests PRIVATE crossdyn_core crossdyn_conformance GTest::gtest_main
+                                                crossdyn_warnings)
 # Plugins are loaded at run time: build them first.
 foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(conformance_tests crossdyn-${adapter})
@@ -48,17 +52,23 @@ add_library(crossdyn-crashy MODULE harness/crashy_plugin.cpp)
 target_link_libraries(crossdyn-crashy PRIVATE crossdyn_interface)
 set_target_properties(crossdyn-crashy PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins
                                                  CXX_VISIBILITY_PRESET hidden)
+add_library(crossdyn-prescribed MODULE harness/prescribed_plugin.cpp)
+target_include_directories(crossdyn-prescribed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crossdyn-prescribed PRIVATE crossdyn_interface crossdyn_warnings)
+set_target_properties(crossdyn-prescribed PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins
+                                                     CXX_VISIBILITY_PRESET hidden)
 add_executable(harness_tests
   harness/test_jobs.cpp
   harness/test_suite_file.cpp
   harness/test_metrics.cpp
+  harness/test_metrics_by_hand.cpp
   harness/test_validate_cli.cpp)
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(harness_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}
                                                  CROSSDYN_EXE="$<TARGET_FILE:crossdyn>"
                                                  CROSSDYN_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
 target_link_libraries(harness_tests PRIVATE crossdyn_core GTest::gmock GTest::gtest_main crossdyn_warnings)
-add_dependencies(harness_tests crossdyn crossdyn-crashy)
+add_dependencies(harness_tests crossdyn crossdyn-crashy crossdyn-prescribed)
 foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(harness_tests crossdyn-${adapter})
 endforeach()
@@ -66,3 +76,10 @@ gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Reports: links exist, HTML self-contained, plots labelled (tests/report/).
 add_subdirectory(report)
+
+# The SDK: install, relocate, build the out-of-tree example adapter against
+# the installed package, run its conformance and a suite (tests/sdk/).
+add_test(NAME Sdk.OutOfTreeAdapter
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/sdk-test)
+set_tests_properties(Sdk.OutOfTreeAdapter PROPERTIES TIMEOUT 600)

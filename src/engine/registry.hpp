@@ -1,6 +1,7 @@
 // Finds engine plugins, loads them and creates engines by id.
 //
-// In-tree plugins sit in plugins/ beside the crossdyn executable; more are
+// In-tree plugins sit in plugins/ beside the crossdyn executable (a build
+// tree) or in lib/crossdyn/plugins relative to bin/ (an install); more are
 // searched in the directories of CROSSDYN_PLUGIN_PATH (colon-separated).
 // Each plugin is dlopen'ed RTLD_NOW | RTLD_LOCAL, so two plugins linked
 // against clashing builds of one library (Bullet float and double) coexist.
@@ -21,6 +22,11 @@ struct EngineId {
   static EngineId parse(const std::string& text);
   std::string str() const { return variant.empty() ? name : name + ":" + variant; }
 };
+
+// Opens one plugin file: dlopen(RTLD_NOW | RTLD_LOCAL), the factory symbol,
+// the ABI check. Throws InputError with a one-line reason ("cannot load",
+// "no crossdyn_plugin_v1 symbol", "plugin ABI N, crossdyn expects M").
+const Plugin* open_plugin(const std::string& path);
 
 struct LoadedEngine {
   EngineEntry entry;
