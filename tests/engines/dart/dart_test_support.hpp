@@ -19,6 +19,20 @@ inline Arm model(const std::string& name) {
 }
 inline Arm arm3() { return model("arm3"); }
 inline Arm arm3_damped() { return model("arm3_damped"); }
+inline Arm arm3d() { return model("arm3d"); }  // the contract's spatial headline arm
+
+// models/arm4_oblique.yaml (two oblique axes) with joint damping and gravity
+// off every axis, so that every term of the dynamics shows.
+inline Arm arm4_oblique_damped() {
+  Arm arm = model("arm4_oblique");
+  arm.name = "arm4_oblique_damped";
+  arm.gravity = {0.3, -9.81, 1.2};
+  const double damping[] = {0.4, 0.1, 0.0, 0.7};  // [N·m·s/rad]
+  for (int i = 0; i < 4; ++i) arm.links[i].damping = damping[i];
+  return arm;
+}
+
+inline Eigen::Vector3d gravity(const Arm& arm) { return {arm.gravity[0], arm.gravity[1], arm.gravity[2]}; }
 
 // Any engine by id; the dart plugin is loaded from this build's plugin
 // directory if the registry's scan did not find it.

@@ -20,7 +20,6 @@
 #include "dart_skeleton.hpp"
 #include "dart_support.hpp"
 #include "dart_test_support.hpp"
-#include "spatial_reference.hpp"
 #include "support/random_arm.hpp"
 
 namespace crossdyn::testing {
@@ -144,17 +143,17 @@ TEST(DartQuirks, PotentialEnergyIsTakenAtTheBodyOrigin) {
     const auto s = skeleton(arm);
     const Vector q = (Vector(3) << 0.1, 0.2, 0.3).finished();
     s->setPositions(q);
-    const Frames f(arm, q);
-    double at_origin = 0, at_com = 0;
+    const analytic::Lagrangian model(arm);
+    double at_origin = 0, at_com = 0;  // [J]
     for (int i = 0; i < arm.dof(); ++i) {
-      at_origin -= arm.links[i].mass * gravity(arm).dot(f.p[i]);
-      at_com -= arm.links[i].mass * gravity(arm).dot(f.c[i]);
+      at_origin -= arm.links[i].mass * gravity(arm).dot(model.joint_position(q, i));
+      at_com -= arm.links[i].mass * gravity(arm).dot(model.com_position(q, i));
     }
     std::printf("%s: DART computePotentialEnergy %.17g J, -sum m g.origin %.17g, -sum m g.c %.17g\n",
                 arm.name.c_str(), s->computePotentialEnergy(), at_origin, at_com);
     EXPECT_NEAR(s->computePotentialEnergy(), at_origin, 1e-14);
     EXPECT_GT(std::abs(s->computePotentialEnergy() - at_com), 1.0);
-    EXPECT_NEAR(energy(arm, q, Vector::Zero(3)).potential, at_com, 1e-14);
+    EXPECT_NEAR(model.potential_energy(q), at_com, 1e-14);
     EXPECT_NEAR(make_dart(arm)->energy().potential, 0.0, 1e-15)
         << "at q = 0 the arm lies level with the base";
   }

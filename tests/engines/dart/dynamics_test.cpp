@@ -1,15 +1,13 @@
 // The dart plugin's dynamics against references, through the registry as
 // the CLI loads it: the contract's torques at its test state (arm3, arm3d),
 // inverse and forward dynamics, mass matrix, bias, energy, tip and tip
-// Jacobian against the analytic Lagrangian (planar arms) and the
-// independent spatial Newton–Euler of spatial_reference.hpp (spatial arms).
+// Jacobian against the analytic Lagrangian, on planar and spatial arms.
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "analytic/lagrangian.hpp"
 #include "dart_test_support.hpp"
-#include "spatial_reference.hpp"
 #include "support/random_arm.hpp"
 
 namespace crossdyn::testing {
@@ -35,32 +33,10 @@ TEST(DartDynamics, ContractTorqueOfArm3) {
 TEST(DartDynamics, ContractTorqueOfArm3d) {
   const Vector expected =
       (Vector(3) << 8.447160151150133, 19.626820806346117, 0.0012020188654464081).finished();
-  const Vector tau = make_dart(arm3d())->inverse_dynamics(kQ, kQd, kQdd);
+  const Vector tau = make_dart(arm3d())->inverse_dynamics(kQ, kQd, kQdd);  // models/arm3d.yaml
   std::printf("dart arm3d tau = %.17g %.17g %.17g, max |error| %.3g N·m\n", tau[0], tau[1], tau[2],
               (tau - expected).cwiseAbs().maxCoeff());
   EXPECT_LE((tau - expected).cwiseAbs().maxCoeff(), 1e-13);
-}
-
-// The spatial reference is itself right: it gives the contract's arm3d
-// torque and equals the planar Lagrangian on planar arms (damping included).
-TEST(DartDynamics, SpatialReferenceIsRight) {
-  const Vector expected =
-      (Vector(3) << 8.447160151150133, 19.626820806346117, 0.0012020188654464081).finished();
-  EXPECT_LE((newton_euler(arm3d(), kQ, kQd, kQdd) - expected).cwiseAbs().maxCoeff(), 1e-13);
-  std::mt19937_64 rng(11);
-  for (const Arm& arm : {arm3_damped(), random_arm(rng, 5, true)}) {
-    const analytic::Lagrangian lagrangian(arm);
-    for (int k = 0; k < 20; ++k) {
-      const int n = arm.dof();
-      const Vector q = random_vector(rng, n, M_PI), qd = random_vector(rng, n, 3),
-                   qdd = random_vector(rng, n, 10);
-      EXPECT_LT(relative(newton_euler(arm, q, qd, qdd), lagrangian.inverse_dynamics(q, qd, qdd)), 1e-13);
-      EXPECT_LT(relative(mass_matrix(arm, q), lagrangian.mass_matrix(q)), 1e-13);
-      const Energy a = energy(arm, q, qd), b = lagrangian.energy(q, qd);
-      EXPECT_NEAR(a.kinetic, b.kinetic, 1e-12 * (1 + std::abs(b.kinetic)));
-      EXPECT_NEAR(a.potential, b.potential, 1e-12 * (1 + std::abs(b.potential)));
-    }
-  }
 }
 
 // Worst residuals of every dynamics query over random states.
@@ -68,12 +44,10 @@ struct Residuals {
   double tau_abs = 0, tau_rel = 0, qdd_rel = 0, m_rel = 0, bias_rel = 0, energy_rel = 0;
 };
 
-// Reference: the analytic Lagrangian where the arm is planar, else the
-// spatial Newton–Euler (both above).
+// Against the analytic Lagrangian (spatial since milestone c).
 Residuals measure(const Arm& arm, unsigned seed) {
   auto dart = make_dart(arm);
-  std::unique_ptr<analytic::Lagrangian> lagrangian;
-  if (arm.is_planar()) lagrangian = std::make_unique<analytic::Lagrangian>(arm);
+  const analytic::Lagrangian lagrangian(arm);
   std::mt19937_64 rng(seed);
   const int n = arm.dof();
   const double scale = arm.energy_scale_or_kinetic();
@@ -81,15 +55,11 @@ Residuals measure(const Arm& arm, unsigned seed) {
   for (int k = 0; k < 200; ++k) {
     const Vector q = random_vector(rng, n, M_PI), qd = random_vector(rng, n, 3.0),
                  qdd = random_vector(rng, n, 10.0), tau_in = random_vector(rng, n, 20.0);
-    const Vector tau = lagrangian ? lagrangian->inverse_dynamics(q, qd, qdd) : newton_euler(arm, q, qd, qdd);
-    const Vector qdd_ref =
-        lagrangian ? lagrangian->forward_dynamics(q, qd, tau_in) : forward_dynamics(arm, q, qd, tau_in);
-    const Matrix m_ref = lagrangian ? lagrangian->mass_matrix(q) : mass_matrix(arm, q);
-    Arm undamped = arm;
-    for (Link& l : undamped.links) l.damping = 0;
-    const Vector bias_ref =
-        lagrangian ? lagrangian->bias(q, qd) : newton_euler(undamped, q, qd, Vector::Zero(n));
-    const Energy e_ref = lagrangian ? lagrangian->energy(q, qd) : energy(arm, q, qd);
+    const Vector tau = lagrangian.inverse_dynamics(q, qd, qdd);
+    const Vector qdd_ref = lagrangian.forward_dynamics(q, qd, tau_in);
+    const Matrix m_ref = lagrangian.mass_matrix(q);
+    const Vector bias_ref = lagrangian.bias(q, qd);
+    const Energy e_ref = lagrangian.energy(q, qd);
 
     const Vector tau_dart = dart->inverse_dynamics(q, qd, qdd);
     r.tau_abs = std::max(r.tau_abs, (tau_dart - tau).cwiseAbs().maxCoeff());
@@ -127,7 +97,7 @@ TEST_P(DartVsReference, EveryQueryToRoundOff) {
   if (name == "arm3") arm = arm3();
   if (name == "arm3_damped") arm = arm3_damped();
   if (name == "arm3d") arm = arm3d();
-  if (name == "oblique4_damped") arm = oblique4_damped();
+  if (name == "arm4_oblique_damped") arm = arm4_oblique_damped();
   if (name == "random6_damped") arm = random_arm(rng, 6, true), arm.name = "random6_damped";
   ASSERT_FALSE(arm.links.empty()) << name;
   const Residuals r = measure(arm, 7);
@@ -139,22 +109,22 @@ TEST_P(DartVsReference, EveryQueryToRoundOff) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Arms, DartVsReference,
-                         ::testing::Values("arm3", "arm3_damped", "arm3d", "oblique4_damped",
+                         ::testing::Values("arm3", "arm3_damped", "arm3d", "arm4_oblique_damped",
                                            "random6_damped"));
 
-// Tip and its Jacobian against the contract's formulas, and the Jacobian
-// against finite differences of DART's own tip (a check on the row order).
+// Tip and its Jacobian against the analytic model, and the Jacobian against
+// finite differences of DART's own tip (a check on the row order).
 TEST(DartDynamics, TipPositionAndJacobian) {
   std::mt19937_64 rng(5);
-  for (const Arm& arm : {arm3(), arm3d(), oblique4_damped()}) {
+  for (const Arm& arm : {arm3(), arm3d(), arm4_oblique_damped()}) {
     auto dart = make_dart(arm);
+    const analytic::Lagrangian model(arm);
     double worst_p = 0, worst_j = 0, worst_fd = 0;
     for (int k = 0; k < 50; ++k) {
       const Vector q = random_vector(rng, arm.dof(), M_PI);
-      const Frames f(arm, q);
-      worst_p = std::max(worst_p, (dart->tip_position(q) - f.p[arm.dof()]).cwiseAbs().maxCoeff());
+      worst_p = std::max(worst_p, (dart->tip_position(q) - model.tip_position(q)).cwiseAbs().maxCoeff());
       const Matrix J = dart->tip_jacobian(q);
-      worst_j = std::max(worst_j, (J - tip_jacobian(arm, q)).cwiseAbs().maxCoeff());
+      worst_j = std::max(worst_j, (J - model.tip_jacobian(q)).cwiseAbs().maxCoeff());
       for (int j = 0; j < arm.dof(); ++j) {  // central differences, step 1e-6
         const double h = 1e-6;
         const Vector dq = Vector::Unit(arm.dof(), j) * h;
@@ -174,7 +144,7 @@ TEST(DartDynamics, TipPositionAndJacobian) {
 }
 
 TEST(DartDynamics, QueriesDoNotDisturbTheStepper) {
-  const Arm arm = oblique4_damped();
+  const Arm arm = arm4_oblique_damped();
   const int n = arm.dof();
   auto probed = make_dart(arm, 1e-3), quiet = make_dart(arm, 1e-3);
   std::mt19937_64 rng(3);

@@ -11,10 +11,11 @@
 #include <random>
 #include <set>
 
+#include "analytic/lagrangian.hpp"
 #include "dart_skeleton.hpp"
 #include "dart_support.hpp"
+#include "dart_test_support.hpp"
 #include "model/model_file.hpp"
-#include "spatial_reference.hpp"
 
 namespace crossdyn::testing {
 namespace {
@@ -30,10 +31,7 @@ dart::dynamics::SkeletonPtr build(const Arm& arm, JointDamping damping = JointDa
   return s;
 }
 
-std::vector<Arm> arms() {
-  Arm damped = load_arm_file(std::string(CROSSDYN_SOURCE_DIR) + "/models/arm3_damped.yaml");
-  return {default_arm(), damped, arm3d(), oblique4_damped()};
-}
+std::vector<Arm> arms() { return {arm3(), arm3_damped(), arm3d(), arm4_oblique_damped()}; }
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -93,34 +91,36 @@ TEST(DartSkeleton, BodiesAndJointsAreTheArmsLinks) {
 }
 
 TEST(DartSkeleton, QuerySkeletonHasNoJointDamping) {
-  const Arm arm = oblique4_damped();
+  const Arm arm = arm4_oblique_damped();
   const auto s = build(arm, JointDamping::none);
   for (std::size_t i = 0; i < s->getNumJoints(); ++i)
     EXPECT_EQ(s->getJoint(i)->getDampingCoefficient(0), 0.0);
 }
 
 // DART's forward kinematics at random angles reproduce the contract's frames
-// (R_i, p_i, c_i, the tip) to round-off.
+// (R_i, p_i, c_i, the tip; the analytic model's kinematics) to round-off.
 TEST(DartSkeleton, WorldFramesFollowTheContract) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-M_PI, M_PI);
   double worst = 0.0;
   for (const Arm& arm : arms()) {
     const auto s = build(arm);
+    const analytic::Lagrangian model(arm);
     for (int k = 0; k < 50; ++k) {
       Eigen::VectorXd q(arm.dof());
       for (auto& x : q) x = u(rng);
       s->setPositions(q);
-      const Frames f(arm, q);
       for (int i = 0; i < arm.dof(); ++i) {
         const dart::dynamics::BodyNode* b = s->getBodyNode(i);
-        worst = std::max(worst, (b->getWorldTransform().linear() - f.R[i]).cwiseAbs().maxCoeff());
-        worst = std::max(worst, (b->getWorldTransform().translation() - f.p[i]).cwiseAbs().maxCoeff());
-        worst = std::max(worst, (b->getCOM() - f.c[i]).cwiseAbs().maxCoeff());
+        worst = std::max(worst,
+                         (b->getWorldTransform().linear() - model.link_rotation(q, i)).cwiseAbs().maxCoeff());
+        worst = std::max(
+            worst, (b->getWorldTransform().translation() - model.joint_position(q, i)).cwiseAbs().maxCoeff());
+        worst = std::max(worst, (b->getCOM() - model.com_position(q, i)).cwiseAbs().maxCoeff());
       }
       const Eigen::Vector3d tip =
           s->getBodyNode(arm.dof() - 1)->getWorldTransform() * Eigen::Vector3d(arm.links.back().length, 0, 0);
-      worst = std::max(worst, (tip - f.p[arm.dof()]).cwiseAbs().maxCoeff());
+      worst = std::max(worst, (tip - model.tip_position(q)).cwiseAbs().maxCoeff());
     }
   }
   std::printf("DART frames vs contract frames, 4 arms x 50 poses: max |error| %.3g (m or 1)\n", worst);

@@ -16,7 +16,6 @@
 #include "dart_skeleton.hpp"
 #include "dart_support.hpp"
 #include "dart_test_support.hpp"
-#include "spatial_reference.hpp"
 #include "support/random_arm.hpp"
 
 namespace crossdyn::testing {
@@ -47,12 +46,12 @@ TEST(DartStepping, EulerIsAnalyticEulerToRoundOff) {
   EXPECT_GT(max_abs(dart->q() - kQ0), 0.1) << "the arm did not move";
 }
 
-// Random planar arms with torque held, and the spatial arms against the
-// same scheme over the spatial reference's forward dynamics.
+// Random planar arms with torque held, and the spatial arms, against the
+// same scheme over the analytic model.
 TEST(DartStepping, EulerStepsMatchTheSameSchemeOnEveryUndampedArm) {
   std::mt19937_64 rng(5);
   std::vector<Arm> arms = {random_arm(rng, 2), random_arm(rng, 5), arm3d()};
-  Arm oblique = oblique4_damped();
+  Arm oblique = arm4_oblique_damped();
   for (Link& l : oblique.links) l.damping = 0;
   arms.push_back(oblique);
   for (const Arm& arm : arms) {
@@ -63,10 +62,9 @@ TEST(DartStepping, EulerStepsMatchTheSameSchemeOnEveryUndampedArm) {
     Vector q = random_vector(rng, n, 1.0), qd = random_vector(rng, n, 0.5);
     const Vector tau = random_vector(rng, n, 1.0);
     dart->set_state(q, qd);
-    std::unique_ptr<analytic::Lagrangian> lagrangian;
-    if (arm.is_planar()) lagrangian = std::make_unique<analytic::Lagrangian>(arm);
+    const analytic::Lagrangian lagrangian(arm);
     const auto accel = [&](const Vector& a, const Vector& b) {
-      return lagrangian ? lagrangian->forward_dynamics(a, b, tau) : forward_dynamics(arm, a, b, tau);
+      return lagrangian.forward_dynamics(a, b, tau);
     };
     double worst = 0.0;
     for (int k = 0; k < steps; ++k) {
@@ -76,20 +74,24 @@ TEST(DartStepping, EulerStepsMatchTheSameSchemeOnEveryUndampedArm) {
     }
     std::printf("dart:euler vs semi-implicit Euler, %s (%d links), %g s at dt 1e-4: max |dq| = %.3g rad\n",
                 arm.name.c_str(), n, steps * h, worst);
-    // Round-off amplified by the chaotic arms: measured 6.4e-12 (arm3d,
-    // 2 s), 3.4e-13 (oblique4, 0.5 s), below 1e-14 on the others.
+    // Round-off amplified by the chaotic arms: measured 2.3e-12 (arm3d,
+    // 2 s; 6.4e-12 against another model's round-off), below 1e-14 on the
+    // others. The growth depends on the seed, hence ~400x.
     EXPECT_LT(worst, 1e-9) << arm.name;
   }
 }
 
 // The spatial arm's free swing (from rest at (0.3, -0.2, 0.1), 0.5 s) at the
-// CI sweep's steps against an RK4 reference over the spatial model at
+// CI sweep's steps against an RK4 reference over the analytic model at
 // dt 1e-5: first order, as a semi-implicit Euler must be; and the energy
 // drift of the 2 s swing at dt 1e-4.
 TEST(DartStepping, SpatialFreeSwingIsFirstOrder) {
   const Arm arm = arm3d();
   const Vector zero = Vector::Zero(3);
-  const auto accel = [&](const Vector& a, const Vector& b) { return forward_dynamics(arm, a, b, zero); };
+  const analytic::Lagrangian lagrangian(arm);
+  const auto accel = [&](const Vector& a, const Vector& b) {
+    return lagrangian.forward_dynamics(a, b, zero);
+  };
   Vector q_ref = kQ0, qd_ref = zero;
   for (int k = 0; k < 50000; ++k) analytic::rk4_step(accel, q_ref, qd_ref, 1e-5);
   std::vector<double> log_dt, log_err;
@@ -128,7 +130,7 @@ TEST(DartStepping, SpatialFreeSwingIsFirstOrder) {
 // update solves (M + h D) qdd = tau - C qd - G - D qd, as MuJoCo's Euler
 // does, not the explicit M qdd = tau - C qd - G - D qd of analytic:euler.
 TEST(DartStepping, JointDampingIsIntegratedImplicitly) {
-  for (const Arm& arm : {arm3_damped(), oblique4_damped()}) {
+  for (const Arm& arm : {arm3_damped(), arm4_oblique_damped()}) {
     SCOPED_TRACE(arm.name);
     const int n = arm.dof();
     const double h = 1e-3;
@@ -140,10 +142,11 @@ TEST(DartStepping, JointDampingIsIntegratedImplicitly) {
     dart->step(tau);
     Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);
     for (int i = 0; i < n; ++i) D(i, i) = arm.links[i].damping;
-    const Vector b = newton_euler(arm, q, qd, Vector::Zero(n));  // C qd + G + D qd
-    const Vector qdd_implicit = (mass_matrix(arm, q) + h * D).ldlt().solve(tau - b);
+    const analytic::Lagrangian lagrangian(arm);
+    const Vector b = lagrangian.bias(q, qd) + D * qd;  // C qd + G + D qd
+    const Vector qdd_implicit = (lagrangian.mass_matrix(q) + h * D).ldlt().solve(tau - b);
     const Vector qd1 = qd + h * qdd_implicit, q1 = q + h * qd1;
-    const Vector qd_explicit = qd + h * forward_dynamics(arm, q, qd, tau);
+    const Vector qd_explicit = qd + h * lagrangian.forward_dynamics(q, qd, tau);
     std::printf("one damped step, dt 1e-3: |qd - implicit| %.3g, |qd - explicit| %.3g rad/s\n",
                 max_abs(dart->qd() - qd1), max_abs(dart->qd() - qd_explicit));
     EXPECT_LT(max_abs(dart->qd() - qd1), 1e-13);  // round-off of one step: measured 4.4e-16
@@ -204,7 +207,7 @@ TEST(DartStepping, OneStepOfDtPerCall) {
 // The adapter's world, stepped through a swinging, spinning motion: no
 // contact found, no constraint ever registered, no impulse applied.
 TEST(DartStepping, ConstraintSolverNeverHasAConstraint) {
-  const Arm arm = oblique4_damped();
+  const Arm arm = arm4_oblique_damped();
   dart::simulation::WorldPtr world;
   dart_adapter::call_dart("world", [&] { world = dart_adapter::make_world(arm, 1e-3); });
   const dart::dynamics::SkeletonPtr s = world->getSkeleton(0);
