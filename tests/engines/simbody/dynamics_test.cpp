@@ -1,30 +1,32 @@
 // Simbody's native dynamics against crossdyn's analytic Lagrangian (planar
-// arms) and an independent world-frame Newton–Euler (spatial arms,
-// spatial_reference.hpp): the contract's torques, inverse and forward
-// dynamics, M, bias, energy, tip and Jacobian on random states; queries
-// leave the stepping state alone; errors become crossdyn exceptions and
-// nothing reaches stdout.
+// arms) and crossdyn's world-frame Newton–Euler (spatial arms; the spatial
+// Lagrangian is not on this branch yet): the contract's torques, inverse
+// and forward dynamics, M, bias, energy, and the tip and its Jacobian
+// (against contract.md's formulas, spatial_kinematics.hpp) on random
+// states; queries leave the stepping state alone; errors become crossdyn
+// exceptions and nothing reaches stdout.
 #include <gtest/gtest.h>
 
 #include "analytic/lagrangian.hpp"
+#include "analytic/newton_euler.hpp"
 #include "simbody_test_support.hpp"
-#include "spatial_reference.hpp"
+#include "spatial_kinematics.hpp"
 
 namespace crossdyn::test {
 namespace {
 
-// Round-off bounds, ~100x the worst measured over 100 random states each
-// on arm3, arm2, arm3_damped, arm3d and the oblique arm (torques of order
-// 10-100 N·m): tau 9.2e-14 N·m (oblique; planar 2.8e-14), bias 3.7e-14,
-// M 9.8e-15 kg·m², energy 3.9e-14 J, tip 1.0e-15 m, Jacobian 2.2e-15,
-// qdd 7.5e-12 rad/s² (arm3d: the last link's roll inertia, 4.3e-4 kg·m²,
-// makes M ill-conditioned, and qdd = M⁻¹(...) carries cond(M) in its
-// round-off). Any modelling error is >= 1e-6.
-constexpr double kTorqueTol = 1e-11;
-constexpr double kAccelerationTol = 1e-9;
-constexpr double kMassTol = 1e-12;
-constexpr double kEnergyTol = 5e-12;
-constexpr double kTipTol = 2e-13;
+// Round-off bounds, ~100x the worst measured over 100 random states each on
+// arm3, arm2, arm3_damped, arm3d, arm4_oblique and its damped, tilted-gravity
+// copy (torques of order 10-100 N·m): tau 4.3e-14 N·m (arm3d; planar
+// 2.8e-14), bias 1.6e-14 N·m, M 2.7e-15 kg·m², energy 1.4e-14 J, tip
+// 6.7e-16 m, Jacobian 8.9e-16, qdd 2.7e-12 rad/s² (arm3d: the last link's
+// roll inertia, 4.3e-4 kg·m², makes M ill-conditioned, and qdd = M⁻¹(...)
+// carries cond(M) in its round-off). Any modelling error is >= 1e-6.
+constexpr double kTorqueTol = 5e-12;
+constexpr double kAccelerationTol = 3e-10;
+constexpr double kMassTol = 3e-13;
+constexpr double kEnergyTol = 2e-12;
+constexpr double kTipTol = 1e-13;
 // The contract's own bar for its two quoted states.
 constexpr double kContractTol = 1e-13;
 
@@ -41,18 +43,35 @@ TEST(SimbodyContract, TorquesOfTheDefaultArm) {
 
 TEST(SimbodyContract, TorquesOfArm3d) {
   const Vector want = (Vector(3) << 8.447160151150133, 19.626820806346117, 0.0012020188654464081).finished();
-  const Vector got = make("simbody", arm3d())->inverse_dynamics(kQ, kQd, kQdd);
+  const Vector got = make("simbody", model("arm3d"))->inverse_dynamics(kQ, kQd, kQdd);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], kContractTol) << "tau" << i + 1;
-  // The test's own reference reproduces the contract too.
-  const Vector ref = SpatialReference(arm3d()).inverse_dynamics(kQ, kQd, kQdd);
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(ref[i], want[i], kContractTol) << "reference tau" << i + 1;
   RecordProperty("max_abs", std::to_string(max_abs(got - want)));
 }
+
+// crossdyn's Newton–Euler with the interface of analytic::Lagrangian.
+struct NewtonEulerReference {
+  explicit NewtonEulerReference(const Arm& a) : arm(a), ne(a) {}
+  Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) const {
+    return ne.inverse(q, qd, qdd);
+  }
+  Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) const {
+    return ne.forward(q, qd, tau);
+  }
+  Matrix mass_matrix(const Vector& q) const { return ne.mass_matrix(q); }
+  Vector bias(const Vector& q, const Vector& qd) const {
+    Vector d(arm.dof());
+    for (int i = 0; i < arm.dof(); ++i) d[i] = arm.links[i].damping * qd[i];
+    return ne.bias_and_damping(q, qd) - d;
+  }
+  Energy energy(const Vector& q, const Vector& qd) const { return analytic::link_energy(arm, q, qd); }
+  Arm arm;
+  analytic::NewtonEulerT<double> ne;
+};
 
 // Everything Simbody computes natively, against one reference, on random
 // states: angles anywhere, rates to 3 rad/s, accelerations to 10 rad/s².
 template <class Reference>
-void compare_everything(const Arm& arm, const Reference& ref, bool with_tip) {
+void compare_everything(const Arm& arm, const Reference& ref) {
   auto engine = make("simbody", arm);
   States states(arm.dof());
   double tau_err = 0, qdd_err = 0, m_err = 0, b_err = 0, e_err = 0, tip_err = 0, j_err = 0;
@@ -66,11 +85,9 @@ void compare_everything(const Arm& arm, const Reference& ref, bool with_tip) {
     engine->set_state(q, qd);
     const Energy e = engine->energy(), r = ref.energy(q, qd);
     e_err = std::max({e_err, std::abs(e.kinetic - r.kinetic), std::abs(e.potential - r.potential)});
-    if (with_tip) {
-      const SpatialReference spatial(arm);
-      tip_err = std::max(tip_err, max_abs(engine->tip_position(q) - spatial.tip(q)));
-      j_err = std::max(j_err, max_abs(engine->tip_jacobian(q) - spatial.tip_jacobian(q)));
-    }
+    const SpatialKinematics kin(arm, q);
+    tip_err = std::max(tip_err, max_abs(engine->tip_position(q) - kin.tip()));
+    j_err = std::max(j_err, max_abs(engine->tip_jacobian(q) - kin.tip_jacobian()));
   }
   EXPECT_LT(tau_err, kTorqueTol);
   EXPECT_LT(qdd_err, kAccelerationTol);
@@ -89,31 +106,14 @@ TEST(SimbodyVsAnalytic, PlanarArms) {
   for (const char* name : {"arm3", "arm2", "arm3_damped"}) {
     SCOPED_TRACE(name);
     const Arm arm = model(name);
-    compare_everything(arm, analytic::Lagrangian(arm), true);
+    compare_everything(arm, analytic::Lagrangian(arm));
   }
 }
 
 TEST(SimbodyVsNewtonEuler, SpatialArms) {
-  for (const Arm& arm : {arm3d(), oblique_arm()}) {
+  for (const Arm& arm : {model("arm3d"), model("arm4_oblique"), oblique_damped_arm()}) {
     SCOPED_TRACE(arm.name);
-    compare_everything(arm, SpatialReference(arm), true);
-  }
-}
-
-// The two references agree on planar arms, so holding spatial arms to the
-// Newton–Euler one is holding them to the same physics.
-TEST(SimbodyVsNewtonEuler, ReferenceAgreesWithTheLagrangianInThePlane) {
-  const Arm arm = model("arm3_damped");
-  const analytic::Lagrangian lagrange(arm);
-  const SpatialReference newton(arm);
-  States states(3, 11);
-  for (int k = 0; k < 20; ++k) {
-    const Vector q = states.next(3.14), qd = states.next(3.0), qdd = states.next(10.0);
-    EXPECT_LT(max_abs(newton.inverse_dynamics(q, qd, qdd) - lagrange.inverse_dynamics(q, qd, qdd)),
-              kTorqueTol);
-    const Energy a = newton.energy(q, qd), b = lagrange.energy(q, qd);
-    EXPECT_NEAR(a.kinetic, b.kinetic, kEnergyTol);
-    EXPECT_NEAR(a.potential, b.potential, kEnergyTol);
+    compare_everything(arm, NewtonEulerReference(arm));
   }
 }
 

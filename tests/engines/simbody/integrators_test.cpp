@@ -81,8 +81,9 @@ TEST(SimbodyMatched, OnlyEulerDeclaresAMatchAndTheOthersDoNotMatch) {
 }
 
 // Log-log slope of the error against a reference over a dt sweep. Measured
-// (0.5 s from the ci suite's q0, dts 4e-3 .. 5e-4): euler 0.98,
-// explicit-euler 1.01, rk2 1.98, rk3 3.01, rkm 4.00, rkf 3.98, verlet 2.00.
+// (0.48 s from the ci suite's q0, dts 4e-3 .. 5e-4): euler 1.003,
+// explicit-euler 1.011, rk2 1.995, rk3 3.006, rkm 4.011, rkf 3.980,
+// verlet 2.000; 0.15 fails an order off by a sixth (the suite's bound).
 TEST(SimbodyOrders, FixedStepVariantsConvergeAtTheirDeclaredOrder) {
   const Arm arm = model("arm3");
   const std::vector<double> dts{4e-3, 2e-3, 1e-3, 5e-4};
@@ -141,9 +142,11 @@ TEST(SimbodyAdaptive, DefaultAccuracyIsReferenceGrade) {
 // A torque that changes every step is held exactly over [t, t + dt]
 // (the ci suite's driven profile). With the matched scheme, simbody:euler
 // and analytic:euler apply the same torque over the same step, so they stay
-// equal to round-off (a torque one step late would move q by ~1e-2 rad).
-// The error-controlled run follows crossdyn's reference under the same
-// torques. Bounds: round-off, ~100x / ~10x the measured values below.
+// equal to round-off (a torque one step late would move q by ~1e-2 rad):
+// measured 3.9e-15 rad over 1 s at dt 1e-3, bound ~250x. The
+// error-controlled run follows crossdyn's reference under the same torques:
+// measured 8.0e-12 rad (its truncation at accuracy 1e-12 with steps up to
+// 1e-3 s; the reference's own error is 3.4e-14), bound ~12x.
 TEST(SimbodyHeldTorque, IsExactOverEveryStep) {
   const Arm arm = model("arm3");
   const Torque driven = [](double t) {
@@ -166,22 +169,24 @@ TEST(SimbodyHeldTorque, IsExactOverEveryStep) {
 }
 
 // Joint damping is the model's: the damped arm follows the damped reference
-// (measured 3.4e-13 rad over 2 s at dt 1e-3) and loses energy every sample.
+// (measured 6.1e-13 rad over 2 s at dt 1e-3: rkm-adaptive's truncation at
+// accuracy 1e-12, bound 3x) and loses energy at every step: 6.96 J in 2 s.
 TEST(SimbodyDamping, FollowsTheDampedReferenceAndDissipates) {
   const Arm arm = model("arm3_damped");
   const double err = max_error(run("simbody", arm, 1e-3, 2.0, 10), reference(arm, 1e-3, 2.0, 10));
-  std::printf("damped: %.2e rad\n", err);
-  EXPECT_LT(err, 5e-11);
   auto engine = make("simbody", arm, 1e-3);
   engine->set_state(kQ0, Vector::Zero(3));
-  double e_prev = engine->energy().total();
+  const double e0 = engine->energy().total();
+  double e_prev = e0;
   for (int k = 0; k < 2000; ++k) {
     engine->step(Vector::Zero(3));
     const double e = engine->energy().total();
-    ASSERT_LE(e, e_prev + 1e-12) << "step " << k;
+    ASSERT_LE(e, e_prev + 1e-12) << "step " << k;  // J: round-off where qd ~ 0
     e_prev = e;
   }
-  EXPECT_LT(e_prev, make("simbody", arm)->energy().total() + model("arm3_damped").energy_scale());
+  std::printf("damped: %.2e rad from the reference; %.4f J dissipated in 2 s\n", err, e0 - e_prev);
+  EXPECT_LT(err, 2e-12);
+  EXPECT_GT(e0 - e_prev, 1.0);  // J
 }
 
 const Setting& setting(const EngineInfo& info, const std::string& name) {

@@ -7,7 +7,6 @@
 #include "analytic/lagrangian.hpp"
 #include "simbody_probe.hpp"
 #include "simbody_test_support.hpp"
-#include "spatial_reference.hpp"
 
 namespace crossdyn::test {
 namespace {
@@ -27,8 +26,7 @@ void expect_near3(const std::array<double, 3>& got, const std::array<double, 3>&
 class BuiltSystemEqualsTheArm : public ::testing::TestWithParam<std::string> {
  protected:
   Arm arm() const {
-    if (GetParam() == "arm3d") return arm3d();
-    if (GetParam() == "oblique") return oblique_arm();
+    if (GetParam() == "oblique_damped") return oblique_damped_arm();
     return model(GetParam());
   }
 };
@@ -75,7 +73,8 @@ TEST_P(BuiltSystemEqualsTheArm, BodyByBody) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Arms, BuiltSystemEqualsTheArm,
-                         ::testing::Values("arm3", "arm2", "arm3_damped", "arm3d", "oblique"));
+                         ::testing::Values("arm3", "arm2", "arm3_damped", "arm3d", "arm4_oblique",
+                                           "oblique_damped"));
 
 // The deliberate mistake Simbody invites: MassProperties wants inertia about
 // the body origin. Handed a cuboid's central inertia unshifted, the central

@@ -28,34 +28,16 @@ inline Arm model(const std::string& name) {
   return load_arm_file(std::string(CROSSDYN_SOURCE_DIR) + "/models/" + name + ".yaml");
 }
 
-// contract.md's spatial headline arm (models/arm3d.yaml once the model
-// loader reads axes): base yaw about the vertical y, shoulder about z, roll
-// of the last link about its own length x; width != height.
-inline Arm arm3d() {
-  Arm arm;
-  arm.name = "arm3d";
-  arm.links = {{1.0, 0.10, 0.05, 2.0, 0.0, {0, 1, 0}},
-               {0.8, 0.08, 0.05, 1.5, 0.0, {0, 0, 1}},
-               {0.6, 0.06, 0.04, 1.0, 0.0, {1, 0, 0}}};
-  validate_arm(arm, "arm3d");
-  return arm;
-}
-
-// Four links on oblique unit axes, damped, gravity off the axes: no symmetry
-// for a frame or sign mistake to hide behind.
-inline Arm oblique_arm() {
-  Arm arm;
-  arm.name = "arm4-oblique";
+// models/arm4_oblique.yaml made harder still: joints damped and gravity off
+// every axis, so no symmetry is left for a frame or sign mistake to hide
+// behind.
+inline Arm oblique_damped_arm() {
+  Arm arm = model("arm4_oblique");
+  arm.name = "arm4_oblique_damped_tilted";
   arm.gravity = {0.3, -9.7, 1.1};
-  auto unit = [](double x, double y, double z) {
-    const double n = std::sqrt(x * x + y * y + z * z);
-    return std::array<double, 3>{x / n, y / n, z / n};
-  };
-  arm.links = {{0.9, 0.07, 0.04, 1.7, 0.2, unit(0.2, 1.0, 0.1)},
-               {0.7, 0.05, 0.09, 1.2, 0.0, unit(1.0, -0.3, 0.5)},
-               {0.5, 0.06, 0.03, 0.8, 0.35, unit(0.0, 0.4, 1.0)},
-               {0.4, 0.03, 0.05, 0.5, 0.1, unit(-0.6, 0.2, 0.7)}};
-  validate_arm(arm, "arm4-oblique");
+  const double damping[] = {0.2, 0.0, 0.35, 0.1};
+  for (int i = 0; i < arm.dof(); ++i) arm.links[i].damping = damping[i];
+  validate_arm(arm, arm.name);
   return arm;
 }
 
