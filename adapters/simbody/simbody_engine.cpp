@@ -11,8 +11,8 @@
 //
 // Options (Simbody's own default in brackets, read from a fresh integrator):
 //   accuracy=A  error-controlled variants: Simbody's accuracy [1e-3; crossdyn
-//               uses 1e-12]; verlet: its velocity iteration stops at
-//               min(1e-4, A/10) [A = 1e-3; crossdyn uses 1e-12]
+//               uses 1e-14]; verlet: its velocity iteration stops at
+//               min(1e-4, A/10) [A = 1e-3; crossdyn uses 1e-9]
 //   substeps=N  error-controlled variants: internal steps at most dt/N [1]
 //
 // Stepping: one Integrator holds the stepping State. Every step ends with a
@@ -71,7 +71,8 @@ class SimbodyEngine final : public Engine {
     OptionReader options("simbody", config.options);
     const bool uses_accuracy =
         variant_.error_controlled || std::string(variant_.method) == "VerletIntegrator";
-    if (uses_accuracy) accuracy_ = options.number("accuracy", kDefaultAccuracy);
+    if (uses_accuracy)
+      accuracy_ = options.number("accuracy", variant_.error_controlled ? kDefaultAccuracy : kVerletAccuracy);
     if (variant_.error_controlled) substeps_ = options.integer("substeps", 1);
     options.finish();  // accuracy on a fixed-step Runge-Kutta would be ignored: refused as unknown
     if (uses_accuracy && !(accuracy_ > 0.0 && accuracy_ < 1.0))

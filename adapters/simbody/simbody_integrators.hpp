@@ -27,9 +27,18 @@ const char* default_variant();
 
 // Accuracy (Simbody's weighted relative RMS norm of the local error
 // estimate) of the error-controlled variants unless the option says
-// otherwise: tight enough to serve as a second reference (measured in
-// docs/engines.md, "simbody").
-inline constexpr double kDefaultAccuracy = 1e-12;
+// otherwise: tight enough for rkm-adaptive to serve as a second reference.
+// On the ci suite's driven run (dt 1e-4) accuracy 1e-12 left 1.3e-12 rad of
+// Simbody's own error, 1e-14 left 1.9e-14 at 2.2x the cost
+// (docs/engines.md, "simbody").
+inline constexpr double kDefaultAccuracy = 1e-14;
+// Verlet's velocity iteration stops when a pass changes u by less than
+// min(1e-4, accuracy/10) (relative). At Simbody's default accuracy (1e-3)
+// the iteration's error, 5.4e-6 rad over the 2 s free swing at dt 1e-4,
+// exceeds Verlet's own truncation (1.1e-6); at 1e-9 it is 1.9e-10, and the
+// iteration still converges at dt 4e-3 with rates of 3 rad/s, where 1e-12
+// does not (an unconverged step is refused as an EngineError).
+inline constexpr double kVerletAccuracy = 1e-9;
 
 struct IntegratorSettings {
   double dt = 0.0;        // [s], the crossdyn step; every stepTo ends on one

@@ -129,14 +129,14 @@ TEST(SimbodyAdaptive, ConvergesAsTheAccuracyTightens) {
   }
 }
 
-// With the default accuracy (1e-12) rkm-adaptive is a second reference:
-// measured 1.4e-12 rad from crossdyn's over 2 s reporting every 0.05 s
-// (its truncation at this accuracy), bound 3x.
+// With the default accuracy (1e-14) rkm-adaptive is a second reference:
+// measured 1.0e-13 rad from crossdyn's over 2 s reporting every 0.05 s
+// (Simbody picks its own steps), bound 3x.
 TEST(SimbodyAdaptive, DefaultAccuracyIsReferenceGrade) {
   const Arm arm = model("arm3");
   const double err = max_error(run("simbody", arm, 0.05, 2.0, 1), reference(arm, 0.05, 2.0, 1));
   std::printf("rkm-adaptive, default accuracy, dt 0.05: %.2e rad\n", err);
-  EXPECT_LT(err, 4e-12);
+  EXPECT_LT(err, 3e-13);
 }
 
 // A torque that changes every step is held exactly over [t, t + dt]
@@ -145,8 +145,7 @@ TEST(SimbodyAdaptive, DefaultAccuracyIsReferenceGrade) {
 // equal to round-off (a torque one step late would move q by ~1e-2 rad):
 // measured 3.9e-15 rad over 1 s at dt 1e-3, bound ~250x. The
 // error-controlled run follows crossdyn's reference under the same torques:
-// measured 8.0e-12 rad (its truncation at accuracy 1e-12 with steps up to
-// 1e-3 s; the reference's own error is 3.4e-14), bound ~12x.
+// measured 1.3e-13 rad (the reference's own error is 3.4e-14), bound 3x.
 TEST(SimbodyHeldTorque, IsExactOverEveryStep) {
   const Arm arm = model("arm3");
   const Torque driven = [](double t) {
@@ -165,12 +164,12 @@ TEST(SimbodyHeldTorque, IsExactOverEveryStep) {
       "own %.2e) rad\n",
       euler, adaptive, ref_self);
   EXPECT_LT(euler, 1e-12);
-  EXPECT_LT(adaptive, 1e-10);
+  EXPECT_LT(adaptive, 4e-13);
 }
 
 // Joint damping is the model's: the damped arm follows the damped reference
-// (measured 6.1e-13 rad over 2 s at dt 1e-3: rkm-adaptive's truncation at
-// accuracy 1e-12, bound 3x) and loses energy at every step: 6.96 J in 2 s.
+// (measured 3.9e-14 rad over 2 s at dt 1e-3, bound 3x) and loses energy at
+// every step: 6.96 J in 2 s.
 TEST(SimbodyDamping, FollowsTheDampedReferenceAndDissipates) {
   const Arm arm = model("arm3_damped");
   const double err = max_error(run("simbody", arm, 1e-3, 2.0, 10), reference(arm, 1e-3, 2.0, 10));
@@ -185,8 +184,34 @@ TEST(SimbodyDamping, FollowsTheDampedReferenceAndDissipates) {
     e_prev = e;
   }
   std::printf("damped: %.2e rad from the reference; %.4f J dissipated in 2 s\n", err, e0 - e_prev);
-  EXPECT_LT(err, 2e-12);
+  EXPECT_LT(err, 1.2e-13);
   EXPECT_GT(e0 - e_prev, 1.0);  // J
+}
+
+// Verlet's velocity iteration and its accuracy (simbody_integrators.hpp):
+// at Simbody's default (1e-3) the iteration's error over the 2 s free swing
+// (measured 5.4e-6 rad against a 1e-12 run) exceeds Verlet's truncation
+// (1.1e-6 against the reference); at crossdyn's default (1e-9) it is
+// 1.9e-10. A step whose iteration does not converge is refused, not passed
+// off: at accuracy 1e-12, dt 4e-3 and rates of 3 rad/s it fails.
+TEST(SimbodyVerlet, IterationAccuracyAndUnconvergedStepsRefused) {
+  const Arm arm = model("arm3");
+  const auto tight = run("simbody:verlet", arm, 1e-4, 2.0, 100, {{"accuracy", "1e-12"}});
+  const double at_default = max_error(run("simbody:verlet", arm, 1e-4, 2.0, 100), tight);
+  const double at_simbodys =
+      max_error(run("simbody:verlet", arm, 1e-4, 2.0, 100, {{"accuracy", "1e-3"}}), tight);
+  const double truncation = max_error(tight, reference(arm, 1e-4, 2.0, 100));
+  std::printf("verlet iteration error: %.2e (accuracy 1e-9), %.2e (1e-3); truncation %.2e rad\n", at_default,
+              at_simbodys, truncation);
+  EXPECT_LT(at_default, 1e-3 * truncation);
+  EXPECT_GT(at_simbodys, truncation);
+  auto fast = make("simbody:verlet", arm, 4e-3, {{"accuracy", "1e-12"}});
+  const Vector fast_rates = (Vector(3) << 3.0, -3.0, 3.0).finished();  // rad/s
+  fast->set_state(kQ0, fast_rates);
+  EXPECT_THROW(for (int k = 0; k < 500; ++k) fast->step(Vector::Zero(3)), EngineError);
+  auto fine = make("simbody:verlet", arm, 4e-3);
+  fine->set_state(kQ0, fast_rates);
+  EXPECT_NO_THROW(for (int k = 0; k < 500; ++k) fine->step(Vector::Zero(3)));
 }
 
 const Setting& setting(const EngineInfo& info, const std::string& name) {
@@ -220,7 +245,7 @@ TEST(SimbodyDefaultsAudit, ListsEverySettingAgainstTheLibrarysOwn) {
     EXPECT_FALSE(setting(info, "gravity_zero_height").overridden());
   }
   const EngineInfo adaptive = make("simbody:rkm-adaptive", model("arm3"))->info();
-  EXPECT_EQ(setting(adaptive, "accuracy").value, "1e-12");
+  EXPECT_EQ(setting(adaptive, "accuracy").value, "1e-14");
   EXPECT_TRUE(setting(adaptive, "accuracy").overridden());
   // A fixed-step Runge-Kutta leaves accuracy alone (it has no effect there).
   EXPECT_FALSE(setting(make("simbody:rkm", model("arm3"))->info(), "accuracy").overridden());
