@@ -12,6 +12,7 @@ packages=(
   libboost-dev libgtest-dev libgmock-dev libbenchmark-dev
   # engines
   libmujoco-dev libbullet-dev libbullet-extras-dev libode-dev
+  libsimbody-dev
   # report plots, the independent symbolic check, headless rendering check
   gnuplot-nox python3 python3-sympy
 )

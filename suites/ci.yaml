@@ -26,6 +26,11 @@ engines:
   - bullet-rigid      # btRigidBody + btHingeConstraint, maximal coordinates
   - ode:step
   - ode:quickstep
+  - simbody:euler         # Simbody's SemiExplicitEuler (matches analytic:euler)
+  - simbody:rkm           # Runge-Kutta-Merson, fixed step (4th order, not classic RK4)
+  - simbody:verlet        # Verlet, fixed step (velocity by functional iteration)
+  - simbody:rkm-adaptive  # error-controlled, accuracy 1e-14: a second reference
+  - simbody:rkf-adaptive  # (explicit-euler, rk2, rk3, rkf: tests/engines/simbody only)
 
 scenarios:
   - name: inverse_dynamics
@@ -35,7 +40,8 @@ scenarios:
     thresholds:
       # Round-off: measured <= 1.9e-15 relative for every float64 engine
       # (1.4e-15 Bullet, derived from n + 1 forward solves); the contract's
-      # bar is 1e-12. float32 Bullet measured 7.9e-7: bound 1e-5.
+      # bar is 1e-12. float32 Bullet measured 7.9e-7: bound 1e-5. Simbody
+      # (native, every variant) measured 6.0e-16 (coriolis).
       torque_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
       mass_matrix_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
       bias_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
@@ -62,6 +68,14 @@ scenarios:
         analytic:rnea: 1.0e-10
         ode: 2.0e-3
         bullet-rigid: 2.0e-3
+        # Simbody, measured: euler 4.54e-3 (as mujoco:euler), verlet 1.13e-6
+        # (2nd-order truncation: 3x); rkm 4.0e-13, rkf-adaptive 3.1e-13 (at
+        # the reference's own error: 1e-10 as RK4); rkm-adaptive 8.5e-14,
+        # below the reference's own error (round-off: ~100x).
+        simbody: 1.0e-10
+        simbody:euler: 1.0e-2
+        simbody:verlet: 3.0e-6
+        simbody:rkm-adaptive: 1.0e-11
       # |E - E0| / energy_scale. RK4 and rnea: round-off, measured 3.4e-14:
       # bound 1e-11. Euler variants measured 1.3e-3: 3e-3. Maximal
       # coordinates measured 1.5e-4: 4e-4.
@@ -73,6 +87,12 @@ scenarios:
         analytic:rnea: 1.0e-11
         ode: 4.0e-4
         bullet-rigid: 4.0e-4
+        # Simbody: euler 1.28e-3 (3e-3 as the Euler variants); verlet 1.15e-7
+        # (truncation, 3x); rkm 1.6e-14, adaptive 1.1e-14 and 2.7e-14
+        # (round-off: 1e-11 as RK4).
+        simbody: 1.0e-11
+        simbody:euler: 3.0e-3
+        simbody:verlet: 3.5e-7
       # metres, maximal-coordinate engines only (the others cannot
       # separate); measured 2.8e-6 (Bullet rigid), 2.5e-6 (ODE): bound 1e-5.
       joint_separation_max: {ode: 1.0e-5, bullet-rigid: 1.0e-5}
@@ -95,6 +115,14 @@ scenarios:
         analytic:rnea: 1.0e-10
         ode: 6.0e-3
         bullet-rigid: 6.0e-3
+        # Simbody: euler 6.34e-3 (1.5e-2 as the Euler variants); verlet
+        # 4.56e-6 (truncation, ~2.6x); rkm 2.6e-12, rkf-adaptive 2.2e-13
+        # (1e-10 as RK4); rkm-adaptive 2.0e-14, below the reference's own
+        # error 7.9e-14 (round-off: 100x).
+        simbody: 1.0e-10
+        simbody:euler: 1.5e-2
+        simbody:verlet: 1.2e-5
+        simbody:rkm-adaptive: 2.0e-12
       # |E - E0 - W| / energy_scale, W the work of the held torques.
       # RK4 measured 7.6e-13: 1e-10. Euler 2.8e-3, implicit 2.2e-3: 6e-3.
       # Maximal 2.75e-4: 6e-4.
@@ -106,6 +134,11 @@ scenarios:
         analytic:rnea: 1.0e-10
         ode: 6.0e-4
         bullet-rigid: 6.0e-4
+        # Simbody: euler 2.82e-3 (6e-3); verlet 3.9e-6 (truncation: 1e-5);
+        # rkm 5.3e-12, adaptive 1.8e-14 and 3.6e-13 (1e-10 as RK4).
+        simbody: 1.0e-10
+        simbody:euler: 6.0e-3
+        simbody:verlet: 1.0e-5
       joint_separation_max: {ode: 5.0e-5, bullet-rigid: 5.0e-5}   # m; measured 1.4e-5
 
   - name: zero_gravity_spin
@@ -126,6 +159,11 @@ scenarios:
         analytic:rnea: 1.0e-11
         ode: 1.0e-6
         bullet-rigid: 1.0e-6
+        # Simbody: euler 6.74e-5 (2e-4); verlet 3.84e-9 (truncation: 1.2e-8);
+        # rkm and adaptive <= 4.5e-14 (round-off: 1e-11 as RK4).
+        simbody: 1.0e-11
+        simbody:euler: 2.0e-4
+        simbody:verlet: 1.2e-8
       # |L - L0| / |L0| about the base. RK4 1.6e-14: 1e-11. Euler variants
       # 4.9e-5: 1.5e-4. Maximal 8.8e-6: 3e-5.
       momentum_drift_max:
@@ -136,6 +174,11 @@ scenarios:
         analytic:rnea: 1.0e-11
         ode: 3.0e-5
         bullet-rigid: 3.0e-5
+        # Simbody: euler 4.69e-5 (1.5e-4); verlet 1.47e-9 (truncation:
+        # 4.5e-9); rkm and adaptive <= 2.3e-14 (round-off: 1e-11 as RK4).
+        simbody: 1.0e-11
+        simbody:euler: 1.5e-4
+        simbody:verlet: 4.5e-9
 
   - name: timestep_sweep
     type: timestep_sweep
@@ -145,11 +188,13 @@ scenarios:
     duration: 0.5
     sample_interval: 0.02
     engines: [analytic:euler, analytic:rk4, mujoco:euler, mujoco:rk4, mujoco:implicit, bullet:euler,
-              bullet:rk4, bullet-f32:euler, bullet-rigid, ode:step, ode:quickstep]
+              bullet:rk4, bullet-f32:euler, bullet-rigid, ode:step, ode:quickstep, simbody:euler,
+              simbody:rkm, simbody:verlet]
     thresholds:
       # |fitted order - expected order| from the log-log fit over the dts:
-      # measured <= 0.018 (Bullet rigid 0.982, ODE 0.986, RK4 4.004): 0.15
-      # fails an engine whose order is off by a sixth.
+      # measured <= 0.018 (Bullet rigid 0.982, ODE 0.986, RK4 4.004; Simbody
+      # euler 1.004, verlet 2.000, rkm 3.988): 0.15 fails an engine whose
+      # order is off by a sixth.
       convergence_order_error: 0.15
 
   - name: integrator_matched
@@ -160,7 +205,7 @@ scenarios:
     duration: 1.0
     thresholds:
       # Same scheme, same dt: only round-off separates engine and model.
-      # Measured 5.9e-15 rad (Bullet), 4.1e-15 (MuJoCo): 1e-12. Single
+      # Measured 5.9e-15 rad (Bullet), 4.1e-15 (MuJoCo, Simbody): 1e-12. Single
       # precision measured 2.5e-6: 2e-5. Engines without a matching scheme
       # (implicit, velocity-level solvers) are skipped with that reason.
       matched_trajectory_max_error: {default: 1.0e-12, bullet-f32: 2.0e-5}
