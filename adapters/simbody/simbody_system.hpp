@@ -47,8 +47,15 @@ auto guarded(const char* what, F&& f) -> decltype(f()) {
   } catch (const EngineError&) {
     throw;
   } catch (const std::exception& e) {
-    std::string message = e.what();
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+    // Simbody's messages span lines ("SimTK Exception thrown at ...:\n
+    // Error detected by ..."): one line, blanks collapsed, for stderr.
+    std::string message;
+    for (const char c : std::string(e.what())) {
+      const bool blank = c == '\n' || c == ' ' || c == '\t';
+      if (blank && (message.empty() || message.back() == ' ')) continue;
+      message += blank ? ' ' : c;
+    }
+    while (!message.empty() && message.back() == ' ') message.pop_back();
     throw EngineError(std::string("simbody: ") + what + ": " + message);
   } catch (...) {
     throw EngineError(std::string("simbody: ") + what + ": unknown exception");

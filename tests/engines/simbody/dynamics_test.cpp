@@ -74,11 +74,13 @@ template <class Reference>
 void compare_everything(const Arm& arm, const Reference& ref) {
   auto engine = make("simbody", arm);
   States states(arm.dof());
-  double tau_err = 0, qdd_err = 0, m_err = 0, b_err = 0, e_err = 0, tip_err = 0, j_err = 0;
+  double tau_err = 0, tau_rel = 0, qdd_err = 0, m_err = 0, b_err = 0, e_err = 0, tip_err = 0, j_err = 0;
   for (int k = 0; k < 100; ++k) {
     const Vector q = states.next(3.14), qd = states.next(3.0), qdd = states.next(10.0);
     const Vector tau = ref.inverse_dynamics(q, qd, qdd);
-    tau_err = std::max(tau_err, max_abs(engine->inverse_dynamics(q, qd, qdd) - tau));
+    const double d = max_abs(engine->inverse_dynamics(q, qd, qdd) - tau);
+    tau_err = std::max(tau_err, d);
+    tau_rel = std::max(tau_rel, d / std::max(1.0, max_abs(tau)));
     qdd_err = std::max(qdd_err, max_abs(engine->forward_dynamics(q, qd, tau) - qdd));
     m_err = std::max(m_err, max_abs(engine->mass_matrix(q) - ref.mass_matrix(q)));
     b_err = std::max(b_err, max_abs(engine->bias(q, qd) - ref.bias(q, qd)));
@@ -98,8 +100,8 @@ void compare_everything(const Arm& arm, const Reference& ref) {
   EXPECT_LT(j_err, kTipTol);
   ::testing::Test::RecordProperty("tau_max_abs", std::to_string(tau_err));
   ::testing::Test::RecordProperty("qdd_max_abs", std::to_string(qdd_err));
-  std::printf("%s: tau %.2e qdd %.2e M %.2e bias %.2e energy %.2e tip %.2e J %.2e\n", arm.name.c_str(),
-              tau_err, qdd_err, m_err, b_err, e_err, tip_err, j_err);
+  std::printf("%s: tau %.2e (%.1e relative) qdd %.2e M %.2e bias %.2e energy %.2e tip %.2e J %.2e\n",
+              arm.name.c_str(), tau_err, tau_rel, qdd_err, m_err, b_err, e_err, tip_err, j_err);
 }
 
 TEST(SimbodyVsAnalytic, PlanarArms) {
