@@ -1,16 +1,14 @@
 // Simbody's native dynamics against crossdyn's analytic Lagrangian (planar
-// arms) and crossdyn's world-frame Newton–Euler (spatial arms; the spatial
-// Lagrangian is not on this branch yet): the contract's torques, inverse
-// and forward dynamics, M, bias, energy, and the tip and its Jacobian
-// (against contract.md's formulas, spatial_kinematics.hpp) on random
-// states; queries leave the stepping state alone; errors become crossdyn
-// exceptions and nothing reaches stdout.
+// and spatial arms) and, on spatial arms, also against crossdyn's
+// world-frame Newton–Euler: the contract's torques, inverse and forward
+// dynamics, M, bias, energy, the tip and its Jacobian on random states;
+// queries leave the stepping state alone; errors become crossdyn exceptions
+// and nothing reaches stdout.
 #include <gtest/gtest.h>
 
 #include "analytic/lagrangian.hpp"
 #include "analytic/newton_euler.hpp"
 #include "simbody_test_support.hpp"
-#include "spatial_kinematics.hpp"
 
 namespace crossdyn::test {
 namespace {
@@ -72,6 +70,7 @@ struct NewtonEulerReference {
 // states: angles anywhere, rates to 3 rad/s, accelerations to 10 rad/s².
 template <class Reference>
 void compare_everything(const Arm& arm, const Reference& ref) {
+  const analytic::Lagrangian kinematics(arm);
   auto engine = make("simbody", arm);
   States states(arm.dof());
   double tau_err = 0, tau_rel = 0, qdd_err = 0, m_err = 0, b_err = 0, e_err = 0, tip_err = 0, j_err = 0;
@@ -87,9 +86,8 @@ void compare_everything(const Arm& arm, const Reference& ref) {
     engine->set_state(q, qd);
     const Energy e = engine->energy(), r = ref.energy(q, qd);
     e_err = std::max({e_err, std::abs(e.kinetic - r.kinetic), std::abs(e.potential - r.potential)});
-    const SpatialKinematics kin(arm, q);
-    tip_err = std::max(tip_err, max_abs(engine->tip_position(q) - kin.tip()));
-    j_err = std::max(j_err, max_abs(engine->tip_jacobian(q) - kin.tip_jacobian()));
+    tip_err = std::max(tip_err, max_abs(engine->tip_position(q) - kinematics.tip_position(q)));
+    j_err = std::max(j_err, max_abs(engine->tip_jacobian(q) - kinematics.tip_jacobian(q)));
   }
   EXPECT_LT(tau_err, kTorqueTol);
   EXPECT_LT(qdd_err, kAccelerationTol);
@@ -108,6 +106,13 @@ TEST(SimbodyVsAnalytic, PlanarArms) {
   for (const char* name : {"arm3", "arm2", "arm3_damped"}) {
     SCOPED_TRACE(name);
     const Arm arm = model(name);
+    compare_everything(arm, analytic::Lagrangian(arm));
+  }
+}
+
+TEST(SimbodyVsAnalytic, SpatialArms) {
+  for (const Arm& arm : {model("arm3d"), model("arm4_oblique"), oblique_damped_arm()}) {
+    SCOPED_TRACE(arm.name);
     compare_everything(arm, analytic::Lagrangian(arm));
   }
 }

@@ -1,6 +1,7 @@
 // Simbody's error-controlled integrator as a second, independent
 // high-accuracy reference, on the ci suite's free swing and driven runs
-// (suites/ci.yaml), through the harness's own trajectory code:
+// (suites/ci.yaml) of the planar arm3 and the spatial arm3d, through the
+// harness's own trajectory code:
 //   A  crossdyn's reference: analytic:lagrange, RKF78 at 1e-13 (as the harness runs it)
 //   B  its check run: RKF78 at 1e-15, steps at most dt/2; |A - B| is
 //      crossdyn's estimate of its reference's error
@@ -58,15 +59,20 @@ TrajectorySpec ci_spec(const Arm& arm, const Vector& q0, double duration) {
   return s;
 }
 
-TEST(SimbodySecondReference, FreeSwing) {
-  compare_references(ci_spec(model("arm3"), (Vector(3) << 0.3, -0.2, 0.1).finished(), 2.0), "free swing");
+class SimbodySecondReference : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SimbodySecondReference, FreeSwing) {
+  compare_references(ci_spec(model(GetParam()), (Vector(3) << 0.3, -0.2, 0.1).finished(), 2.0),
+                     (GetParam() + " free swing").c_str());
 }
 
-TEST(SimbodySecondReference, Driven) {
-  TrajectorySpec s = ci_spec(model("arm3"), (Vector(3) << 0.0, 0.5, -0.5).finished(), 1.0);
+TEST_P(SimbodySecondReference, Driven) {
+  TrajectorySpec s = ci_spec(model(GetParam()), (Vector(3) << 0.0, 0.5, -0.5).finished(), 1.0);
   s.torque = {{20.0, 8.0, 3.0}, {0.7, 1.3, 2.1}, {0.0, 0.0, 0.0}};  // N·m, Hz, rad
-  compare_references(s, "driven");
+  compare_references(s, (GetParam() + " driven").c_str());
 }
+
+INSTANTIATE_TEST_SUITE_P(Arms, SimbodySecondReference, ::testing::Values("arm3", "arm3d"));
 
 }  // namespace
 }  // namespace crossdyn::test
