@@ -13,6 +13,7 @@ packages=(
   # engines
   libmujoco-dev libbullet-dev libbullet-extras-dev libode-dev
   libdart-dev libdart-external-ikfast-dev  # dart/dart.hpp needs ikfast too
+  libsimbody-dev
   # report plots, the independent symbolic check, headless rendering check
   gnuplot-nox python3 python3-sympy
 )
