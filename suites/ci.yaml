@@ -1,5 +1,7 @@
 # crossdyn's CI suite: every engine this project builds, every scenario
-# type, on the default 3-link arm; finishes in seconds on 2 cores.
+# type, on the default planar 3-link arm (arm3) and the contract's spatial
+# 3-link arm (arm3d, joints about y, z, x: Ixx, Iyy, Izz and gyroscopic
+# terms all enter); finishes in well under a minute on 2 cores.
 #
 # Threshold policy (docs/metrics.md): a bound is either
 #  - round-off: a figure that only floating-point rounding sets, bounded at
@@ -10,9 +12,12 @@
 #    absorb round-off and library-version noise; a 2x regression fails).
 # "measured" figures are from `crossdyn validate suites/ci.yaml` on
 # 2026-12-13 (MuJoCo 2.2.2, Bullet 3.24, ODE 0.16.2; DART 6.12.1 added
-# 2026-12-14, its figures named below).
+# 2026-12-14, its figures named below). arm3d's figures, bounds for that
+# model only (`arm3d/KEY`, docs/suites.md), and the kinematics scenario are
+# from `crossdyn validate suites/ci.yaml` on 2026-12-14 (this build: DART
+# 6.12.1, Simbody 3.7 too).
 name: ci
-model: ../models/arm3.yaml
+models: [../models/arm3.yaml, ../models/arm3d.yaml]
 timeout: 120          # s per engine x scenario job; the slowest takes ~2 s
 engines:
   - analytic:rnea     # independent Newton-Euler formulation of the reference
@@ -44,12 +49,28 @@ scenarios:
       # (1.4e-15 Bullet, derived from n + 1 forward solves; DART 1.3e-16
       # torque, <= 4.8e-16 every term); the contract's bar is 1e-12.
       # float32 Bullet measured 7.9e-7: bound 1e-5. Simbody
-      # (native, every variant) measured 6.0e-16 (coriolis).
+      # (native, every variant) measured 6.0e-16 (coriolis). arm3d: float64
+      # <= 1.3e-15 (MuJoCo gravity), float32 2.2e-7: the same bounds.
       torque_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
       mass_matrix_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
       bias_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
       gravity_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
       coriolis_max_rel: {default: 1.0e-12, bullet-f32: 1.0e-5}
+
+  - name: kinematics
+    type: kinematics
+    states: 50
+    seed: 1
+    thresholds:
+      # Round-off: every engine offers the tip and its 6 x N Jacobian.
+      # float64 measured <= 1.0e-15 m (tip, Bullet on arm3) and <= 1.3e-15
+      # (Jacobian, MuJoCo, Bullet, ODE, on arm3d), 5.8e-16 relative; the
+      # analytic variants 0 (the same forward kinematics): bounds 1e-13,
+      # 5e-14. float32 Bullet measured 7.1e-7 m (arm3d), 7.4e-7 and 3.2e-7
+      # relative (arm3): 1e-4, 3e-5.
+      tip_position_max_abs: {default: 1.0e-13, bullet-f32: 1.0e-4}
+      tip_jacobian_max_abs: {default: 1.0e-13, bullet-f32: 1.0e-4}
+      tip_jacobian_max_rel: {default: 5.0e-14, bullet-f32: 3.0e-5}
 
   - name: free_swing
     type: free_swing
@@ -79,6 +100,17 @@ scenarios:
         simbody:euler: 1.0e-2
         simbody:verlet: 3.0e-6
         simbody:rkm-adaptive: 1.0e-11
+        # arm3d (RK4-class engines 5.0e-14, at the reference's own 7.5e-14:
+        # the bounds above). Euler variants (DART, Simbody's too) 2.07e-4,
+        # float32 2.09e-4: 5e-4. Bullet rigid 2.06e-4: 5e-4. ODE 6.37e-3, all
+        # of it the roll joint of the thin last link (its tip error is
+        # Euler's, 2.9e-4): ODE's implicit gyroscopic torque, first order
+        # (docs/engines.md, ODE): 1.5e-2. Simbody verlet 2.41e-8: 7e-8.
+        arm3d/default: 5.0e-4
+        arm3d/bullet-rigid: 5.0e-4
+        arm3d/ode: 1.5e-2
+        arm3d/simbody:euler: 5.0e-4
+        arm3d/simbody:verlet: 7.0e-8
       # |E - E0| / energy_scale. RK4 and rnea: round-off, measured 3.4e-14:
       # bound 1e-11. Euler variants (DART too) measured 1.3e-3: 3e-3. Maximal
       # coordinates measured 1.5e-4: 4e-4.
@@ -96,16 +128,28 @@ scenarios:
         simbody: 1.0e-11
         simbody:euler: 3.0e-3
         simbody:verlet: 3.5e-7
+        # arm3d: RK4-class <= 8.7e-15 (bounds above). Euler variants 3.88e-5
+        # (float32), maximal 3.98e-5 (ODE quickstep): 1e-4. Verlet 6.1e-9:
+        # 1.8e-8.
+        arm3d/default: 1.0e-4
+        arm3d/ode: 1.0e-4
+        arm3d/bullet-rigid: 1.0e-4
+        arm3d/simbody:euler: 1.0e-4
+        arm3d/simbody:verlet: 1.8e-8
       # metres, maximal-coordinate engines only (the others cannot
       # separate); measured 2.8e-6 (Bullet rigid), 2.5e-6 (ODE): bound 1e-5.
-      joint_separation_max: {ode: 1.0e-5, bullet-rigid: 1.0e-5}
+      # arm3d 4.5e-7 (Bullet rigid), 3.7e-7 (ODE): 1e-6.
+      joint_separation_max: {ode: 1.0e-5, bullet-rigid: 1.0e-5, arm3d/ode: 1.0e-6, arm3d/bullet-rigid: 1.0e-6}
 
   - name: driven
     type: driven
     q0: [0.0, 0.5, -0.5]
     dt: 1.0e-4
     duration: 1.0
-    torque_amplitude: [20.0, 8.0, 3.0]   # N·m
+    # N·m. arm3d's joint 3 rolls its last link about its own length
+    # (Ixx 4.3e-4 kg·m²): 3 N·m there would spin it at ~500 rad/s, so it
+    # gets 5 mN·m (~1 rad over the second, like the other joints).
+    torque_amplitude: {arm3: [20.0, 8.0, 3.0], arm3d: [20.0, 8.0, 0.005]}
     torque_frequency: [0.7, 1.3, 2.1]    # Hz
     thresholds:
       # RK4 measured 3.9e-12 rad (reference's own error 7.9e-14): 1e-10.
@@ -127,6 +171,15 @@ scenarios:
         simbody:euler: 1.5e-2
         simbody:verlet: 1.2e-5
         simbody:rkm-adaptive: 2.0e-12
+        # arm3d (its torques above): RK4-class <= 7.1e-14, reference's own
+        # 5.3e-14 (bounds above). Euler variants 6.58e-4, implicit 9.34e-4:
+        # 2e-3. Bullet rigid 2.84e-4: 7e-4. ODE 3.35e-2, the roll joint again
+        # (tip 4.3e-4, as Bullet rigid's): 7e-2. Verlet 7.5e-8: 2e-7.
+        arm3d/default: 2.0e-3
+        arm3d/bullet-rigid: 7.0e-4
+        arm3d/ode: 7.0e-2
+        arm3d/simbody:euler: 2.0e-3
+        arm3d/simbody:verlet: 2.0e-7
       # |E - E0 - W| / energy_scale, W the work of the held torques.
       # RK4 measured 7.6e-13: 1e-10. Euler (DART too) 2.8e-3, implicit
       # 2.2e-3: 6e-3.
@@ -144,7 +197,16 @@ scenarios:
         simbody: 1.0e-10
         simbody:euler: 6.0e-3
         simbody:verlet: 1.0e-5
-      joint_separation_max: {ode: 5.0e-5, bullet-rigid: 5.0e-5}   # m; measured 1.4e-5
+        # arm3d: RK4-class <= 7.2e-15. Euler variants 1.21e-4, implicit
+        # 1.45e-4: 4e-4. Maximal 8.4e-5 (Bullet rigid), 8.6e-5 (ODE): 2e-4.
+        # Verlet 2.34e-8: 7e-8.
+        arm3d/default: 4.0e-4
+        arm3d/ode: 2.0e-4
+        arm3d/bullet-rigid: 2.0e-4
+        arm3d/simbody:euler: 4.0e-4
+        arm3d/simbody:verlet: 7.0e-8
+      # m; measured 1.4e-5 (arm3d 1.41e-6 Bullet rigid, 6.7e-7 ODE)
+      joint_separation_max: {ode: 5.0e-5, bullet-rigid: 5.0e-5, arm3d/ode: 2.0e-6, arm3d/bullet-rigid: 4.0e-6}
 
   - name: zero_gravity_spin
     type: zero_gravity_spin
@@ -169,6 +231,15 @@ scenarios:
         simbody: 1.0e-11
         simbody:euler: 2.0e-4
         simbody:verlet: 1.2e-8
+        # arm3d: RK4-class <= 2.6e-14. Euler variants 4.01e-5, implicit
+        # 4.37e-5, float32 4.53e-5: 1e-4. Maximal 5.31e-6 (Bullet rigid),
+        # 5.26e-6 (ODE), the gyroscopic terms of their Euler steps: 1.5e-5.
+        # Verlet 8.5e-10: 2.5e-9.
+        arm3d/default: 1.0e-4
+        arm3d/ode: 1.5e-5
+        arm3d/bullet-rigid: 1.5e-5
+        arm3d/simbody:euler: 1.0e-4
+        arm3d/simbody:verlet: 2.5e-9
       # |L - L0| / |L0| about the base. RK4 1.6e-14: 1e-11. Euler variants
       # 4.9e-5 (DART 4.7e-5): 1.5e-4. Maximal 8.8e-6: 3e-5.
       momentum_drift_max:
@@ -184,6 +255,16 @@ scenarios:
         simbody: 1.0e-11
         simbody:euler: 1.5e-4
         simbody:verlet: 4.5e-9
+        # arm3d (about z_1 = world y): RK4-class <= 1.6e-14. Euler variants
+        # 1.82e-5, implicit 2.24e-5, float32 2.07e-5: 5e-5. Bullet rigid
+        # 1.01e-5: 3e-5 (as arm3). ODE step 7.7e-6: 2e-5; quickstep 7.56e-5,
+        # its 20 SOR iterations unconverged on this chain (docs/engines.md,
+        # ODE): 2e-4. Verlet 5.9e-10: 1.8e-9.
+        arm3d/default: 5.0e-5
+        arm3d/ode: 2.0e-5
+        arm3d/ode:quickstep: 2.0e-4
+        arm3d/simbody:euler: 5.0e-5
+        arm3d/simbody:verlet: 1.8e-9
 
   - name: timestep_sweep
     type: timestep_sweep
@@ -199,8 +280,12 @@ scenarios:
       # |fitted order - expected order| from the log-log fit over the dts:
       # measured <= 0.018 (Bullet rigid 0.982, ODE 0.986, RK4 4.004; DART
       # 1.004; Simbody euler 1.004, verlet 2.000, rkm 3.988): 0.15 fails an
-      # engine whose order is off by a sixth.
-      convergence_order_error: 0.15
+      # engine whose order is off by a sixth. arm3d: <= 0.055 (Bullet rigid
+      # 0.945, ODE step 0.969, the rest <= 0.0031), except ode:quickstep,
+      # 0.602: at 20 SOR iterations its solver error, not the step, sets
+      # the error on arm3d's chain (docs/engines.md, ODE, "Convergence"), so
+      # it is measured and reported, not checked.
+      convergence_order_error: {default: 0.15, arm3d/ode:quickstep: none}
 
   - name: integrator_matched
     type: integrator_matched
@@ -212,7 +297,8 @@ scenarios:
       # Same scheme, same dt: only round-off separates engine and model.
       # Measured 5.9e-15 rad (Bullet), 4.1e-15 (MuJoCo, Simbody), 3.6e-15
       # (DART, energy 3.2e-15): 1e-12. Single
-      # precision measured 2.5e-6: 2e-5. Engines without a matching scheme
+      # precision measured 2.5e-6: 2e-5 (arm3d float64 <= 1.1e-14 MuJoCo;
+      # float32 1.7e-5 trajectory, 5.5e-7 energy: 1e-4). Engines without a matching scheme
       # (implicit, velocity-level solvers) are skipped with that reason.
-      matched_trajectory_max_error: {default: 1.0e-12, bullet-f32: 2.0e-5}
+      matched_trajectory_max_error: {default: 1.0e-12, bullet-f32: 2.0e-5, arm3d/bullet-f32: 1.0e-4}
       matched_energy_max: {default: 1.0e-12, bullet-f32: 2.0e-5}

@@ -56,22 +56,35 @@ TEST_F(Validate, CiSuitePassesAndWritesJunit) {
     ++unresolved;
     for (const auto& s : results["scenarios"])
       for (const auto& run : s["runs"])
-        if (s["name"] == c["scenario"] && run["engine"] == c["engine"]) {
+        if (s["name"] == c["scenario"] && s["model"] == c["model"] && run["engine"] == c["engine"]) {
           EXPECT_LT(c["measured"].get<double>(), 3.0 * run["metrics"]["reference_error"].get<double>());
         }
   }
   EXPECT_GE(unresolved, 3)
       << "mujoco:rk4, bullet:rk4 and analytic:rk4 free swings are at the reference's own error";
-  // Convergence orders measured: ~1 for Euler variants and ODE, ~4 for RK4.
+  // Convergence orders measured, each near the order its engine declares
+  // (1 for Euler variants and maximal-coordinate solvers, 2 Verlet, 4 RK4
+  // and Runge-Kutta-Merson), wherever the suite checks it (its `none`
+  // entries are measured disagreements, explained beside them).
+  auto checked = [&](const std::string& engine, const std::string& model) {
+    for (const auto& c : results["checks"])
+      if (c["scenario"] == "timestep_sweep" && c["metric"] == "convergence_order_error" &&
+          c["engine"] == engine && c["model"] == model)
+        return true;
+    return false;
+  };
+  int orders = 0;
   for (const auto& s : results["scenarios"]) {
     if (s["name"] != "timestep_sweep") continue;
     for (const auto& run : s["runs"]) {
       const std::string e = run["engine"];
+      if (!checked(e, s["model"])) continue;
+      ++orders;
       const double order = run["metrics"]["convergence_order"];
-      const double expected = e.find("rk4") != std::string::npos ? 4.0 : 1.0;
-      EXPECT_NEAR(order, expected, 0.15) << e;
+      EXPECT_NEAR(order, run["metrics"]["expected_order"].get<double>(), 0.15) << e << " on " << s["model"];
     }
   }
+  EXPECT_GE(orders, 20) << "both models' sweeps are checked";
 }
 
 TEST_F(Validate, HandoutSuiteFailsOnTheWrongTermsOnly) {
