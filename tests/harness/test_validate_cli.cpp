@@ -62,16 +62,27 @@ TEST_F(Validate, CiSuitePassesAndWritesJunit) {
   }
   EXPECT_GE(unresolved, 3)
       << "mujoco:rk4, bullet:rk4 and analytic:rk4 free swings are at the reference's own error";
-  // Convergence orders measured: ~1 for Euler variants and ODE, ~4 for RK4.
+  // Convergence orders measured: ~1 for Euler variants and ODE, ~4 for RK4
+  // and Simbody's RK-Merson, ~2 for Verlet. The order each engine declares
+  // is in the results; check it against the stepper's name too, so an
+  // engine declaring the wrong order cannot pass on its own say-so.
+  auto order_of = [](const std::string& e) {
+    if (e.find("rk4") != std::string::npos || e == "simbody:rkm") return 4.0;
+    if (e == "simbody:verlet") return 2.0;
+    return 1.0;
+  };
+  int sweeps = 0;
   for (const auto& s : results["scenarios"]) {
     if (s["name"] != "timestep_sweep") continue;
     for (const auto& run : s["runs"]) {
       const std::string e = run["engine"];
       const double order = run["metrics"]["convergence_order"];
-      const double expected = e.find("rk4") != std::string::npos ? 4.0 : 1.0;
-      EXPECT_NEAR(order, expected, 0.15) << e;
+      EXPECT_EQ(run["metrics"]["expected_order"].get<double>(), order_of(e)) << e;
+      EXPECT_NEAR(order, order_of(e), 0.15) << e;
+      ++sweeps;
     }
   }
+  EXPECT_GE(sweeps, 10);
 }
 
 TEST_F(Validate, HandoutSuiteFailsOnTheWrongTermsOnly) {
