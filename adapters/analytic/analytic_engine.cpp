@@ -87,6 +87,7 @@ class AnalyticEngine final : public Engine {
     i.variant = variant_;
     i.library = "crossdyn analytic model";
     i.version = kVersion;
+    i.version_source = "build";  // crossdyn's own commit, fixed when the plugin was built
     i.precision = "float64";
     i.coordinates = "reduced";
     switch (integrator_) {

@@ -56,7 +56,7 @@ ordered_json describe_engines() {
 }
 
 void print_table(const ordered_json& all) {
-  std::cout << "engine id                          library / version              precision coords   "
+  std::cout << "engine id                          library / version                        precision coords   "
                "integrator           "
                "inverse  forward  mass     bias     energy   tip      jacobian\n";
   for (const auto& e : all["engines"])
@@ -72,7 +72,7 @@ void print_table(const ordered_json& all) {
       // no run-time query) is marked so.
       const std::string lib = v["library"].get<std::string>() + " " + v["version"].get<std::string>() +
                               (v.value("version_source", "library") == "build" ? " (build)" : "");
-      std::printf("%-30s %-9s %-8s %-20s", lib.c_str(), v["precision"].get<std::string>().c_str(),
+      std::printf("%-40s %-9s %-8s %-20s", lib.c_str(), v["precision"].get<std::string>().c_str(),
                   v["coordinates"].get<std::string>().c_str(),
                   v["integrator"].get<std::string>().substr(0, 20).c_str());
       for (const char* c : {"inverse_dynamics", "forward_dynamics", "mass_matrix", "bias", "energy",
