@@ -98,6 +98,35 @@ TEST_P(ConformanceCatches, AWrongInertiaFailsTheSuite) {
   }
 }
 
+// Width and height swapped on every link (Iyy <-> Izz in the link frame):
+// the adapter bug a planar arm cannot see. arm3's links have square cross
+// sections, so there the swap changes nothing and every check passes; on
+// arm3d (width != height, joints about y, z and x) it fails every check
+// that sees inertia: inverse dynamics, mass matrix and energy, wherever
+// offered.
+TEST_P(ConformanceCatches, ASwappedWidthAndHeightFailsOnTheSpatialArmOnly) {
+  auto swapped = [](Arm a) {
+    for (Link& l : a.links) std::swap(l.width, l.height);
+    return a;
+  };
+  const Arm planar = model("arm3");
+  for (const auto& [check, o] : run_checks(GetParam(), swapped(planar), planar)) {
+    EXPECT_FALSE(o.caught()) << "arm3: " << check << " " << o.residual << " vs " << o.bound;
+  }
+  const Arm spatial = model("arm3d");
+  const Outcomes out = run_checks(GetParam(), swapped(spatial), spatial);
+  int caught = 0;
+  for (const auto& [check, o] : out) {
+    std::printf("%s arm3d %s: residual %.2g, bound %.2g\n", GetParam().c_str(), check.c_str(), o.residual,
+                o.bound);
+    if (check == "inverse_dynamics" || check == "mass_matrix" || check == "energy") {
+      EXPECT_TRUE(o.caught()) << "arm3d: " << check << " " << o.residual << " vs " << o.bound;
+    }
+    caught += o.caught();
+  }
+  EXPECT_GE(caught, 1);
+}
+
 INSTANTIATE_TEST_SUITE_P(Engines, ConformanceCatches, ::testing::ValuesIn(default_variants()),
                          [](const auto& p) { return test_name(p.param); });
 
