@@ -17,6 +17,8 @@ add_executable(foundation_tests
   analytic/test_sympy_reference.cpp
   analytic/test_spatial_contract.cpp
   analytic/test_analytic_engine.cpp
+  analytic/test_spatial_properties.cpp
+  analytic/test_spatial_reductions.cpp
   analytic/test_integrators.cpp
   model/test_model_file.cpp
   model/test_model_axis.cpp

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <cmath>
 #include <random>
 
 #include "crossdyn/arm.hpp"
@@ -19,6 +21,30 @@ inline Arm random_arm(std::mt19937_64& rng, int n, bool damped = false) {
   arm.gravity = {g(rng), g(rng), 0.0};
   for (int i = 0; i < n; ++i)
     arm.links.push_back({len(rng), thick(rng), thick(rng), mass(rng), damped ? damp(rng) : 0.0});
+  return arm;
+}
+
+// A joint axis: x, y or z exactly, or an oblique unit vector uniform on the
+// sphere, each with probability 1/4.
+inline std::array<double, 3> random_axis(std::mt19937_64& rng) {
+  const int kind = std::uniform_int_distribution<int>(0, 3)(rng);
+  if (kind < 3) {
+    std::array<double, 3> k{0.0, 0.0, 0.0};
+    k[kind] = 1.0;
+    return k;
+  }
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double x = n(rng), y = n(rng), z = n(rng), r = std::sqrt(x * x + y * y + z * z);
+  return {x / r, y / r, z / r};
+}
+
+// A spatial arm: random_arm's links, every joint axis from random_axis, and
+// gravity anywhere in space up to 12 m/s² per component.
+inline Arm random_spatial_arm(std::mt19937_64& rng, int n, bool damped = false) {
+  Arm arm = random_arm(rng, n, damped);
+  arm.name = "random_spatial";
+  arm.gravity[2] = std::uniform_real_distribution<double>(-12.0, 12.0)(rng);
+  for (Link& l : arm.links) l.axis = random_axis(rng);
   return arm;
 }
 
