@@ -186,11 +186,12 @@ TEST_P(Spatial, EulerLagrangeByFiniteDifferencesOfTheLagrangian) {
     }
     const Vector tau_fd = dp - dLdq + m.damping_torque(qd);
     const Vector tau = m.inverse_dynamics(q, qd, qdd);
-    // Truncation h^2 and round-off eps |L| / h; measured 3.2e-9 worst; bound
-    // 1e-6 as planar (300x; a wrong inertia component shows at 1e-3).
+    // Truncation h^2 dominates round-off eps |L| / h here: measured 3.2e-9
+    // worst (random6), 1.3e-8 at h = 2e-5 and 8.6e-10 at h = 5e-6 (~h^2);
+    // bound 1e-8 (3x, truncation). A wrong inertia component shows at 1e-3.
     const double r = (tau_fd - tau).cwiseAbs().maxCoeff() / (tau.cwiseAbs().maxCoeff() + 1.0);
     record("|tau_fd - tau| / (|tau| + 1)", r);
-    EXPECT_LT(r, 1e-6) << "tau " << tau.transpose() << "\nfd  " << tau_fd.transpose();
+    EXPECT_LT(r, 1e-8) << "tau " << tau.transpose() << "\nfd  " << tau_fd.transpose();
   }
 }
 

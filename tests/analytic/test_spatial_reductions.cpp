@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "analytic/closed_form.hpp"
 #include "analytic/lagrangian.hpp"
 #include "analytic/newton_euler.hpp"
 #include "model/model_file.hpp"
@@ -90,6 +91,102 @@ TEST(SpatialReduction, AllJointsAboutYArePlanarArmsFeelingIyy) {
     EXPECT_NEAR(tip.y(), 0.0, 1e-15);
     EXPECT_NEAR(-tip.z(), flat.y(), 1e-15);
   }
+}
+
+// Every joint about z, written out, with gravity out of the plane: the
+// planar arm, whose closed form (analytic/closed_form.cpp, term by term from
+// the handout, corrected) knows nothing of axes or of gz, which does no work
+// on an arm in the plane z = 0.
+TEST(SpatialReduction, AllJointsAboutZAreTheClosedFormPlanarArm) {
+  std::mt19937_64 rng(13);
+  for (int n = 2; n <= 3; ++n) {
+    double worst_terms = 0.0, worst_lag = 0.0, worst_rnea = 0.0;
+    for (int trial = 0; trial < 20; ++trial) {
+      Arm arm = random_arm(rng, n, /*damped=*/true);
+      for (Link& l : arm.links) l.axis = {0.0, 0.0, 1.0};
+      const Vector q = random_vector(rng, n, 3.14), qd = random_vector(rng, n, 4.0),
+                   qdd = random_vector(rng, n, 10.0);
+      const EquationsOfMotion e = closed_form(arm, q, qd);
+      const Vector tau = e.M * qdd + e.h + e.G + Lagrangian(arm).damping_torque(qd);
+      arm.gravity[2] = 8.0;
+      const Lagrangian m(arm);
+      // Same terms, grouped differently: round-off, measured 4.1e-15 (M, h,
+      // G), 3.4e-15 (Lagrangian tau) and 3.7e-15 (Newton-Euler tau) worst
+      // relative to max(1, |ref|); bound ~80x.
+      const double rm = relative(m.mass_matrix(q), e.M), rg = relative(m.gravity_torque(q), e.G);
+      const double rh = relative(m.bias(q, qd) - m.gravity_torque(q), e.h);
+      const double rl = relative(m.inverse_dynamics(q, qd, qdd), tau);
+      const double rn = relative(newton_euler_inverse(arm, q, qd, qdd), tau);
+      worst_terms = std::max({worst_terms, rm, rh, rg});
+      worst_lag = std::max(worst_lag, rl);
+      worst_rnea = std::max(worst_rnea, rn);
+      EXPECT_LT(std::max({rm, rh, rg}), 3e-13) << n << " links";
+      EXPECT_LT(rl, 3e-13);
+      EXPECT_LT(rn, 3e-13);
+      EXPECT_EQ(m.tip_position(q).z(), 0.0);
+    }
+    std::printf("all-z, %d links: worst M, h, G %.3g, tau %.3g (Lagrangian) %.3g (rnea)\n", n, worst_terms,
+                worst_lag, worst_rnea);
+  }
+}
+
+// Every joint about one oblique unit axis k (k the same in every link's
+// frame): R_i = Rot(k, q_1 + … + q_i), so each link keeps its angle to k and
+// the arm is a planar arm in the plane through the base normal to k, shifted
+// along k. With e = (1, 0, 0) − k_x k, u = e / |e| (the links' direction at
+// q = 0, in that plane) and v = k × u, the planar arm has lengths
+// a' = a |e|, its links feel kᵀ diag(Ixx, Iyy, Izz) k = m (a'² + w'²)/12
+// with w'² = w² (k_x² + k_z²) + h² (k_x² + k_y²), and gravity
+// (g·u, g·v); the component of g along k does no work. The tip is
+// k_x Σa k + X u + Y v, (X, Y) the planar tip. k = −z (the planar arm run
+// backwards, through the general Rodrigues path) comes first.
+TEST(SpatialReduction, AllJointsAboutOneObliqueAxisAreARotatedPlanarArm) {
+  std::mt19937_64 rng(14);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  double worst = 0.0, worst_tip = 0.0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 1 + trial % 5;
+    Eigen::Vector3d k(0.0, 0.0, -1.0);
+    if (trial > 0) {
+      do k = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+      while (std::abs(k.x()) > 0.9);  // keep the planar links longer than a/2.3
+    }
+    Arm arm = random_arm(rng, n, /*damped=*/true);
+    arm.gravity = {4.0, -9.81, 6.0};
+    Arm planar = arm;
+    const Eigen::Vector3d e = Eigen::Vector3d::UnitX() - k.x() * k;
+    const Eigen::Vector3d u = e.normalized(), v = k.cross(u), g(arm.gravity.data());
+    planar.gravity = {g.dot(u), g.dot(v), 0.0};
+    double reach = 0.0;
+    for (std::size_t i = 0; i < arm.links.size(); ++i) {
+      Link& l = arm.links[i];
+      l.axis = {k.x(), k.y(), k.z()};
+      reach += l.length;
+      planar.links[i].length = l.length * e.norm();
+      planar.links[i].width = std::sqrt(l.width * l.width * (k.x() * k.x() + k.z() * k.z()) +
+                                        l.height * l.height * (k.x() * k.x() + k.y() * k.y()));
+    }
+    const Vector q = random_vector(rng, n, 3.14), qd = random_vector(rng, n, 4.0),
+                 qdd = random_vector(rng, n, 10.0);
+    const Lagrangian m(arm), p(planar);
+    const Vector tau = p.inverse_dynamics(q, qd, qdd);
+    // Different arithmetic (Rodrigues, the projections u, v, w'): round-off,
+    // measured 4.1e-15 worst relative to max(1, |ref|) (M, bias, tau of the
+    // Lagrangian and Newton-Euler); bound ~70x.
+    const double r =
+        std::max({relative(m.mass_matrix(q), p.mass_matrix(q)), relative(m.bias(q, qd), p.bias(q, qd)),
+                  relative(m.inverse_dynamics(q, qd, qdd), tau),
+                  relative(newton_euler_inverse(arm, q, qd, qdd), tau)});
+    worst = std::max(worst, r);
+    EXPECT_LT(r, 3e-13) << n << " links, k = " << k.transpose();
+    const Eigen::Vector3d flat = p.tip_position(q);
+    const Eigen::Vector3d want = k.x() * reach * k + flat.x() * u + flat.y() * v;
+    // Round-off of positions up to 7.5 m: measured 8.9e-16 m; bound ~110x.
+    const double tip = (m.tip_position(q) - want).cwiseAbs().maxCoeff();
+    worst_tip = std::max(worst_tip, tip);
+    EXPECT_LT(tip, 1e-13) << n << " links, k = " << k.transpose();
+  }
+  std::printf("one oblique axis: worst relative M, bias, tau %.3g; tip %.3g m\n", worst, worst_tip);
 }
 
 // For a planar arm the tip is the handout's end-effector position and the
