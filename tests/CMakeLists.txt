@@ -15,6 +15,7 @@ add_executable(foundation_tests
   analytic/test_lagrangian_properties.cpp
   analytic/test_closed_form.cpp
   analytic/test_sympy_reference.cpp
+  analytic/test_sympy_spatial_reference.cpp
   analytic/test_spatial_contract.cpp
   analytic/test_analytic_engine.cpp
   analytic/test_spatial_properties.cpp
