@@ -56,9 +56,10 @@ ordered_json describe_engines() {
 }
 
 void print_table(const ordered_json& all) {
-  std::cout << "engine id                          library / version                        precision coords   "
-               "integrator           "
-               "inverse  forward  mass     bias     energy   tip      jacobian\n";
+  std::cout
+      << "engine id                          library / version                        precision coords   "
+         "integrator           "
+         "inverse  forward  mass     bias     energy   tip      jacobian\n";
   for (const auto& e : all["engines"])
     for (const auto& v : e["variants"]) {
       std::string id = v["id"].get<std::string>();
