@@ -62,10 +62,17 @@ TEST_F(Validate, CiSuitePassesAndWritesJunit) {
   }
   EXPECT_GE(unresolved, 3)
       << "mujoco:rk4, bullet:rk4 and analytic:rk4 free swings are at the reference's own error";
-  // Convergence orders measured, each near the order its engine declares
-  // (1 for Euler variants and maximal-coordinate solvers, 2 Verlet, 4 RK4
-  // and Runge-Kutta-Merson), wherever the suite checks it (its `none`
-  // entries are measured disagreements, explained beside them).
+  // Convergence orders measured: ~1 for Euler variants and ODE, ~4 for RK4
+  // and Simbody's RK-Merson, ~2 for Verlet. The order each engine declares
+  // is in the results; check it against the stepper's name too, so an
+  // engine declaring the wrong order cannot pass on its own say-so. Only
+  // where the suite checks the order: its `none` entries (ode:quickstep on
+  // arm3d) are measured disagreements, explained beside them.
+  auto order_of = [](const std::string& e) {
+    if (e.find("rk4") != std::string::npos || e == "simbody:rkm") return 4.0;
+    if (e == "simbody:verlet") return 2.0;
+    return 1.0;
+  };
   auto checked = [&](const std::string& engine, const std::string& model) {
     for (const auto& c : results["checks"])
       if (c["scenario"] == "timestep_sweep" && c["metric"] == "convergence_order_error" &&
@@ -73,18 +80,19 @@ TEST_F(Validate, CiSuitePassesAndWritesJunit) {
         return true;
     return false;
   };
-  int orders = 0;
+  int sweeps = 0;
   for (const auto& s : results["scenarios"]) {
     if (s["name"] != "timestep_sweep") continue;
     for (const auto& run : s["runs"]) {
       const std::string e = run["engine"];
       if (!checked(e, s["model"])) continue;
-      ++orders;
       const double order = run["metrics"]["convergence_order"];
-      EXPECT_NEAR(order, run["metrics"]["expected_order"].get<double>(), 0.15) << e << " on " << s["model"];
+      EXPECT_EQ(run["metrics"]["expected_order"].get<double>(), order_of(e)) << e;
+      EXPECT_NEAR(order, order_of(e), 0.15) << e << " on " << s["model"];
+      ++sweeps;
     }
   }
-  EXPECT_GE(orders, 20) << "both models' sweeps are checked";
+  EXPECT_GE(sweeps, 20) << "both models' sweeps are checked";
 }
 
 TEST_F(Validate, HandoutSuiteFailsOnTheWrongTermsOnly) {
