@@ -27,8 +27,8 @@ std::vector<Case> spatial_cases() {
   std::mt19937_64 rng(20240612);
   return {{"arm3d", model_arm("arm3d")},
           {"arm4_oblique", model_arm("arm4_oblique")},
-          {"random5_spatial_damped", random_spatial_arm(rng, 5, true)},
-          {"random8_spatial", random_spatial_arm(rng, 8, false)}};
+          {"random5_spatial_damped", random_bullet_spatial_arm(rng, 5, true)},
+          {"random8_spatial", random_bullet_spatial_arm(rng, 8, false)}};
 }
 
 class BulletSpatial : public ::testing::Test {

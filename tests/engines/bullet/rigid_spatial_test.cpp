@@ -27,7 +27,7 @@ class BulletRigidSpatial : public ::testing::Test {
 TEST_F(BulletRigidSpatial, SetStateRoundTripsForAnyAxis) {
   std::mt19937_64 rng(31);
   std::vector<Arm> arms = {model_arm("arm3d"), model_arm("arm4_oblique")};
-  for (int k = 0; k < 4; ++k) arms.push_back(random_spatial_arm(rng, 5, k % 2 == 1));
+  for (int k = 0; k < 4; ++k) arms.push_back(random_bullet_spatial_arm(rng, 5, k % 2 == 1));
   double worst_q = 0, worst_qd = 0, worst_gap = 0, worst_e = 0;
   for (const Arm& arm : arms) {
     auto engine = make_engine("bullet-rigid", arm);

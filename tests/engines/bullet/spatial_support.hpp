@@ -74,11 +74,12 @@ inline Matrix tip_jacobian_by_differences(Engine& e, const Vector& q, double h) 
   return J;
 }
 
-// Random spatial arms: links 0.2-1.5 m, width and height drawn separately
+// Random spatial arms (named apart from tests/support/random_arm.hpp's
+// random_spatial_arm, which draws differently): links 0.2-1.5 m, width and height drawn separately
 // (so every inertia component matters), 0.3-5 kg, damping up to 2 N·m·s/rad
 // when `damped`; each axis a coordinate axis or a random unit vector;
 // gravity anywhere in space up to 12 m/s² per component.
-inline Arm random_spatial_arm(std::mt19937_64& rng, int n, bool damped = false) {
+inline Arm random_bullet_spatial_arm(std::mt19937_64& rng, int n, bool damped = false) {
   std::uniform_real_distribution<double> len(0.2, 1.5), thick(0.02, 0.3), mass(0.3, 5.0), damp(0.0, 2.0),
       g(-12.0, 12.0), u(-1.0, 1.0);
   std::uniform_int_distribution<int> kind(0, 3);
