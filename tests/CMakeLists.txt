@@ -65,6 +65,11 @@ add_executable(harness_tests
   harness/test_suite_file.cpp
   harness/test_metrics.cpp
   harness/test_metrics_by_hand.cpp
+  harness/test_scenario_units.cpp
+  harness/test_kinematics_scenario.cpp
+  harness/test_tip_metric.cpp
+  harness/test_several_models.cpp
+  harness/test_results_document.cpp
   harness/test_validate_cli.cpp)
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(harness_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}
@@ -76,6 +81,11 @@ foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(harness_tests crossdyn-${adapter})
 endforeach()
 gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# results_match OLD NEW: two results.json measure the same, volatile fields
+# stripped (tests/harness/results_match.cpp; docs/results-format.md).
+add_executable(results_match harness/results_match.cpp)
+target_link_libraries(results_match PRIVATE crossdyn_core crossdyn_warnings)
 
 # Reports: links exist, HTML self-contained, plots labelled (tests/report/).
 add_subdirectory(report)

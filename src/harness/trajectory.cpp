@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analytic/lagrangian.hpp"
+#include "harness/kinematics.hpp"
 
 namespace crossdyn::harness {
 
@@ -16,26 +17,6 @@ Eigen::VectorXd TorqueProfile::at(double t, int n) const {
 
 long TrajectorySpec::steps() const { return std::lround(duration / dt); }
 long TrajectorySpec::stride() const { return std::max(1L, std::lround(sample_interval / dt)); }
-
-TrajectorySpec trajectory_spec(const Suite& suite, const ScenarioSpec& s, double dt) {
-  TrajectorySpec t;
-  t.arm = suite.arm;
-  if (s.base == ScenarioType::zero_gravity_spin) t.arm.gravity = {0.0, 0.0, 0.0};
-  t.q0 = Eigen::Map<const Eigen::VectorXd>(s.q0.data(), static_cast<Eigen::Index>(s.q0.size()));
-  t.qd0 = Eigen::Map<const Eigen::VectorXd>(s.qd0.data(), static_cast<Eigen::Index>(s.qd0.size()));
-  t.dt = dt;
-  t.duration = s.duration;
-  t.sample_interval = s.sample_interval;
-  if (s.base == ScenarioType::driven) t.torque = {s.torque_amplitude, s.torque_frequency, s.torque_phase};
-  return t;
-}
-
-double angular_momentum(const analytic::Lagrangian& model, const Eigen::VectorXd& q,
-                        const Eigen::VectorXd& qd) {
-  // The component along the base axis z_1, the one conserved without gravity,
-  // torque and damping; for a planar arm Σ m_i (c_i × v_ci)_z + Izz_i φ̇_i.
-  return model.base_angular_momentum(q, qd);
-}
 
 Trajectory run_trajectory(Engine& engine, const TrajectorySpec& spec) {
   const int n = spec.arm.dof();
