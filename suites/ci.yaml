@@ -37,7 +37,9 @@ engines:
   - simbody:rkm           # Runge-Kutta-Merson, fixed step (4th order, not classic RK4)
   - simbody:verlet        # Verlet, fixed step (velocity by functional iteration)
   - simbody:rkm-adaptive  # error-controlled, accuracy 1e-14: a second reference
-  - simbody:rkf-adaptive  # (explicit-euler, rk2, rk3, rkf: tests/engines/simbody only)
+  # simbody explicit-euler, rk2, rk3, rkf and rkf-adaptive: tests/engines/simbody
+  # only (rkf-adaptive cost 18 s of CPU here, a sixth of the suite, and adds
+  # nothing rkm-adaptive, the second reference, does not)
 
 scenarios:
   - name: inverse_dynamics
@@ -93,7 +95,7 @@ scenarios:
         ode: 2.0e-3
         bullet-rigid: 2.0e-3
         # Simbody, measured: euler 4.54e-3 (as mujoco:euler), verlet 1.13e-6
-        # (2nd-order truncation: 3x); rkm 4.0e-13, rkf-adaptive 3.1e-13 (at
+        # (2nd-order truncation: 3x); rkm 4.0e-13 (rkf-adaptive 3.1e-13 when listed) (at
         # the reference's own error: 1e-10 as RK4); rkm-adaptive 8.5e-14,
         # below the reference's own error (round-off: ~100x).
         simbody: 1.0e-10
@@ -164,7 +166,7 @@ scenarios:
         ode: 6.0e-3
         bullet-rigid: 6.0e-3
         # Simbody: euler 6.34e-3 (1.5e-2 as the Euler variants); verlet
-        # 4.56e-6 (truncation, ~2.6x); rkm 2.6e-12, rkf-adaptive 2.2e-13
+        # 4.56e-6 (truncation, ~2.6x); rkm 2.6e-12 (rkf-adaptive 2.2e-13)
         # (1e-10 as RK4); rkm-adaptive 2.0e-14, below the reference's own
         # error 7.9e-14 (round-off: 100x).
         simbody: 1.0e-10
