@@ -34,6 +34,7 @@ target_link_libraries(crossdyn_model PUBLIC crossdyn_interface PRIVATE yaml-cpp 
 add_library(crossdyn_analytic STATIC
   analytic/lagrangian.cpp
   analytic/newton_euler.cpp
+  analytic/fast_dynamics.cpp
   analytic/closed_form.cpp
   analytic/integrators.cpp)
 target_include_directories(crossdyn_analytic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -18,6 +18,7 @@ add_executable(foundation_tests
   analytic/test_spatial_contract.cpp
   analytic/test_analytic_engine.cpp
   analytic/test_integrators.cpp
+  analytic/test_fast_dynamics.cpp
   model/test_model_file.cpp
   model/test_model_axis.cpp
   cli/test_cli_dynamics.cpp

@@ -1,0 +1,202 @@
+// Definitions of FastDynamicsT<Scalar> (src/analytic/fast_dynamics.hpp).
+// Included by the one .cpp that instantiates each scalar type; a new
+// precision is one more `template class FastDynamicsT<T>;` there and an
+// `extern template` line in the header.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "analytic/fast_dynamics.hpp"
+
+namespace crossdyn::analytic {
+
+template <class Scalar>
+FastDynamicsT<Scalar>::FastDynamicsT(const Arm& arm) : geometry_(arm) {
+  for (const Link& l : arm.links) {
+    const Scalar m(l.mass), a(l.length), w(l.width), h(l.height);
+    mass_.push_back(m);
+    damping_.push_back(Scalar(l.damping));
+    // Solid cuboid about its centre (contract): Ixx = m(w² + h²)/12,
+    // Iyy = m(a² + h²)/12, Izz = m(a² + w²)/12.
+    inertia_.push_back(Vec3(m * (w * w + h * h), m * (a * a + h * h), m * (a * a + w * w)) / Scalar(12));
+  }
+  gravity_ = Vec3(Scalar(arm.gravity[0]), Scalar(arm.gravity[1]), Scalar(arm.gravity[2]));
+  frames_.resize(arm.links.size());
+  M_ = Matrix::Zero(dof(), dof());
+}
+
+// R_i exactly as chain_pose (kinematics.hpp) builds it: a run of joints about
+// the same axis turns by the summed angle. ω_i = ω_{i−1} + z_i q̇_i,
+// ω̇_i = ω̇_{i−1} + z_i q̈_i + ω_{i−1} × z_i q̇_i; a point at r from joint i has
+// a = a_i + ω̇_i × r + ω_i × (ω_i × r), a_i that of the joint.
+template <class Scalar>
+void FastDynamicsT<Scalar>::kinematics(const In& q, const In& qd, const Scalar* qdd, bool velocities_too) {
+  const int n = dof();
+  Mat3 before = Mat3::Identity(), R = Mat3::Identity();
+  Scalar angle(0);
+  Vec3 omega = Vec3::Zero(), alpha = Vec3::Zero(), a_joint = Vec3::Zero();
+  for (int i = 0; i < n; ++i) {
+    if (geometry_.same_axis_as_previous(i)) {
+      angle += q[i];
+    } else {
+      before = R;
+      angle = q[i];
+    }
+    R = before * axis_rotation(geometry_.kind[i], geometry_.axis[i], angle);
+    Frame& f = frames_[i];
+    switch (geometry_.kind[i]) {  // R k_i without multiplying by exact zeros
+      case AxisKind::x: f.axis = R.col(0); break;
+      case AxisKind::y: f.axis = R.col(1); break;
+      case AxisKind::z: f.axis = R.col(2); break;
+      case AxisKind::general: f.axis = R * geometry_.axis[i]; break;
+    }
+    f.span = geometry_.length[i] * R.col(0);
+    f.half = geometry_.length[i] / 2 * R.col(0);
+    f.inertia = R * inertia_[i].asDiagonal() * R.transpose();
+    if (!velocities_too) continue;
+    const Vec3 spin = f.axis * qd[i];
+    alpha += omega.cross(spin);
+    if (qdd) alpha += f.axis * qdd[i];
+    omega += spin;
+    f.omega = omega;
+    f.alpha = alpha;
+    f.a_com = a_joint + alpha.cross(f.half) + omega.cross(omega.cross(f.half));
+    a_joint += alpha.cross(f.span) + omega.cross(omega.cross(f.span));
+  }
+}
+
+// One loop, tip to base, two jobs.
+//
+// Newton–Euler (as newton_euler_impl.hpp): f_i, n_i the force and the moment
+// about joint i that link i−1 exerts on link i; f_i = m_i (c̈_i − g) + f_{i+1},
+// n_i = I_i ω̇_i + ω_i × I_i ω_i + (c_i − p_i) × m_i (c̈_i − g) + n_{i+1}
+// + (p_{i+1} − p_i) × f_{i+1}; tau_i = z_i · n_i + d_i q̇_i.
+//
+// Composite rigid bodies: links i..N−1 as one body, kept about joint i as
+// mass m, first moment s = Σ m_k (c_k − p_i) and rotational inertia
+// J = Σ I_k + m_k (|r_k|² 1 − r_k r_kᵀ), r_k = c_k − p_i. Moving the child's
+// (m, s', J') from p_{i+1} to p_i = p_{i+1} − l (l the span) gives
+// s = s' + m l and J = J' + (m |l|² + 2 l·s') 1 − (m l lᵀ + s' lᵀ + l s'ᵀ).
+// A unit q̈_i (no velocity, no gravity) turns the composite about z_i: it
+// needs the force f = z_i × s and the moment J z_i about p_i; moved to joint
+// j < i, the moment gains (p_i − p_j) × f, and M_ji = z_j · moment.
+template <class Scalar>
+void FastDynamicsT<Scalar>::tip_to_base(const In& qd, Scalar* tau, bool damping, bool crba) {
+  const int n = dof();
+  const Mat3 one = Mat3::Identity();
+  Vec3 f_child = Vec3::Zero(), n_child = Vec3::Zero();  // Newton–Euler
+  Scalar m_c(0);                                        // composite mass [kg]
+  Vec3 s = Vec3::Zero();                                // its first moment about the current joint [kg·m]
+  Mat3 J = Mat3::Zero();                                // its inertia about the current joint [kg·m²]
+  for (int i = n - 1; i >= 0; --i) {
+    const Frame& k = frames_[i];
+    if (tau) {
+      const Vec3 inertial = mass_[i] * (k.a_com - gravity_);
+      const Vec3 moment = k.inertia * k.alpha + k.omega.cross(k.inertia * k.omega) + k.half.cross(inertial) +
+                          n_child + k.span.cross(f_child);
+      tau[i] = k.axis.dot(moment) + (damping ? damping_[i] * qd[i] : Scalar(0));
+      f_child += inertial;
+      n_child = moment;
+    }
+    if (!crba) continue;
+    if (i < n - 1) {  // the child's composite, moved from p_{i+1} to p_i
+      const Vec3& l = k.span;
+      J += (m_c * l.squaredNorm() + 2 * l.dot(s)) * one -
+           (m_c * l * l.transpose() + s * l.transpose() + l * s.transpose());
+      s += m_c * l;
+    }
+    J += k.inertia + mass_[i] * (k.half.squaredNorm() * one - k.half * k.half.transpose());
+    s += mass_[i] * k.half;
+    m_c += mass_[i];
+    const Vec3 force = k.axis.cross(s);
+    Vec3 moment = J * k.axis;
+    M_(i, i) = k.axis.dot(moment);
+    for (int j = i - 1; j >= 0; --j) {
+      moment += frames_[j].span.cross(force);
+      M_(i, j) = frames_[j].axis.dot(moment);
+    }
+  }
+}
+
+// Cholesky–Banachiewicz on the lower triangle of M_, then L y = rhs and
+// Lᵀ x = y. M is symmetric positive definite for any real arm; a state that
+// is not finite gives NaN here, which the caller's divergence check reports.
+template <class Scalar>
+void FastDynamicsT<Scalar>::cholesky_solve(Vector& rhs) {
+  using std::sqrt;
+  const int n = dof();
+  for (int j = 0; j < n; ++j) {
+    Scalar d = M_(j, j);
+    for (int k = 0; k < j; ++k) d -= M_(j, k) * M_(j, k);
+    M_(j, j) = sqrt(d);
+    for (int i = j + 1; i < n; ++i) {
+      Scalar e = M_(i, j);
+      for (int k = 0; k < j; ++k) e -= M_(i, k) * M_(j, k);
+      M_(i, j) = e / M_(j, j);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < i; ++k) rhs[i] -= M_(i, k) * rhs[k];
+    rhs[i] /= M_(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    for (int k = i + 1; k < n; ++k) rhs[i] -= M_(k, i) * rhs[k];
+    rhs[i] /= M_(i, i);
+  }
+}
+
+template <class Scalar>
+void FastDynamicsT<Scalar>::forward(const In& q, const In& qd, const In& tau, Vector& qdd) {
+  qdd.resize(dof());
+  kinematics(q, qd, nullptr, true);
+  tip_to_base(qd, qdd.data(), true, true);  // qdd holds C qd + G + D qd for now
+  qdd = tau - qdd;
+  cholesky_solve(qdd);
+}
+
+template <class Scalar>
+auto FastDynamicsT<Scalar>::forward(const In& q, const In& qd, const In& tau) -> Vector {
+  Vector qdd(dof());
+  forward(q, qd, tau, qdd);
+  return qdd;
+}
+
+template <class Scalar>
+void FastDynamicsT<Scalar>::inverse(const In& q, const In& qd, const In& qdd, Vector& tau) {
+  tau.resize(dof());
+  kinematics(q, qd, qdd.data(), true);
+  tip_to_base(qd, tau.data(), true, false);
+}
+
+template <class Scalar>
+auto FastDynamicsT<Scalar>::inverse(const In& q, const In& qd, const In& qdd) -> Vector {
+  Vector tau(dof());
+  inverse(q, qd, qdd, tau);
+  return tau;
+}
+
+template <class Scalar>
+auto FastDynamicsT<Scalar>::mass_matrix(const In& q) -> const Matrix& {
+  kinematics(q, q, nullptr, false);
+  tip_to_base(q, nullptr, false, true);
+  for (int i = 0; i < dof(); ++i)
+    for (int j = 0; j < i; ++j) M_(j, i) = M_(i, j);
+  return M_;
+}
+
+template <class Scalar>
+void FastDynamicsT<Scalar>::bias(const In& q, const In& qd, Vector& out) {
+  out.resize(dof());
+  kinematics(q, qd, nullptr, true);
+  tip_to_base(qd, out.data(), false, false);
+}
+
+template <class Scalar>
+auto FastDynamicsT<Scalar>::bias(const In& q, const In& qd) -> Vector {
+  Vector out(dof());
+  bias(q, qd, out);
+  return out;
+}
+
+}  // namespace crossdyn::analytic
