@@ -3,15 +3,20 @@
 // integrator (docs/engines.md, "analytic"):
 //
 //   lagrange  Lagrangian (src/analytic/lagrangian), adaptive RKF78 (default)
-//   euler     Lagrangian, semi-implicit Euler (MuJoCo's and Bullet's scheme)
-//   rk4       Lagrangian, classic RK4 (MuJoCo's and Bullet's RK4)
+//   euler     fast dynamics (src/analytic/fast_dynamics: M by composite rigid
+//             bodies, bias by Newton–Euler, Cholesky), semi-implicit Euler
+//             (MuJoCo's and Bullet's scheme)
+//   rk4       fast dynamics, classic RK4 (MuJoCo's and Bullet's RK4)
 //   rnea      recursive Newton–Euler, adaptive RKF78
 //   closed    the handout's closed form, corrected (2 and 3 links, planar only)
 //   handout   the handout's 2-link equations as printed, mistakes kept (planar only)
 //
 // Every variant takes planar and spatial arms (any joint axes) except closed
-// and handout, which refuse a spatial arm as Unsupported. Tip position and
-// Jacobian come from the Lagrangian's forward kinematics for every variant.
+// and handout, which refuse a spatial arm as Unsupported. Tip position,
+// Jacobian and energy come from the Lagrangian for every variant but rnea
+// (energy from the link velocities); the fast steppers' inverse dynamics, M
+// and bias are the fast model's own, so the conformance suite holds them to
+// the Lagrangian like any engine.
 //
 // Options: integrator=euler|rk4|rkf78 (overrides the variant's),
 //          abs_tol, rel_tol (RKF78 error control, default 1e-13 each),
@@ -20,6 +25,7 @@
 #include <cmath>
 
 #include "analytic/closed_form.hpp"
+#include "analytic/fast_dynamics.hpp"
 #include "analytic/integrators.hpp"
 #include "analytic/lagrangian.hpp"
 #include "analytic/newton_euler.hpp"
@@ -33,7 +39,7 @@ using analytic::Lagrangian;
 using Vector = Eigen::VectorXd;
 using Matrix = Eigen::MatrixXd;
 
-enum class Formulation { lagrange, rnea, closed, handout };
+enum class Formulation { lagrange, fast, rnea, closed, handout };
 enum class Integrator { euler, rk4, rkf78 };
 
 // Tolerances of the reference integrator: 1e-13 per step on angles of order
@@ -44,11 +50,11 @@ constexpr double kDefaultTolerance = 1e-13;
 class AnalyticEngine final : public Engine {
  public:
   AnalyticEngine(const Arm& arm, const EngineConfig& config)
-      : Engine(arm, config), model_(arm), variant_(config.variant) {
+      : Engine(arm, config), model_(arm), fast_(arm), variant_(config.variant) {
     OptionReader options("analytic", config.options);
     Integrator default_integrator = Integrator::rkf78;
-    if (variant_ == "euler") default_integrator = Integrator::euler;
-    if (variant_ == "rk4") default_integrator = Integrator::rk4;
+    if (variant_ == "euler") default_integrator = Integrator::euler, formulation_ = Formulation::fast;
+    if (variant_ == "rk4") default_integrator = Integrator::rk4, formulation_ = Formulation::fast;
     if (variant_ == "rnea") formulation_ = Formulation::rnea;
     if (variant_ == "closed") formulation_ = Formulation::closed;
     if (variant_ == "handout") formulation_ = Formulation::handout;
@@ -105,8 +111,9 @@ class AnalyticEngine final : public Engine {
         i.integrator_order = 8;
         break;
     }
-    const char* formulation[] = {"Lagrangian (Christoffel symbols)", "recursive Newton-Euler",
-                                 "closed form (handout, corrected)", "handout as printed (known mistakes)"};
+    const char* formulation[] = {
+        "Lagrangian (Christoffel symbols)", "composite rigid bodies, Newton-Euler bias, Cholesky",
+        "recursive Newton-Euler", "closed form (handout, corrected)", "handout as printed (known mistakes)"};
     i.settings.push_back({"formulation", formulation[static_cast<int>(formulation_)],
                           formulation[static_cast<int>(formulation_)], ""});
     if (integrator_ == Integrator::rkf78) {
@@ -154,6 +161,7 @@ class AnalyticEngine final : public Engine {
   Vector do_inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) override {
     switch (formulation_) {
       case Formulation::lagrange: return model_.inverse_dynamics(q, qd, qdd);
+      case Formulation::fast: return fast_.inverse(q, qd, qdd);
       case Formulation::rnea: return analytic::newton_euler_inverse(arm(), q, qd, qdd);
       default: {
         const analytic::EquationsOfMotion e = closed(q, qd);
@@ -168,6 +176,7 @@ class AnalyticEngine final : public Engine {
     const Vector zero = Vector::Zero(dof());
     switch (formulation_) {
       case Formulation::lagrange: return model_.mass_matrix(q);
+      case Formulation::fast: return fast_.mass_matrix(q);
       case Formulation::rnea: {
         Arm still = arm();
         still.gravity = {0.0, 0.0, 0.0};
@@ -182,6 +191,7 @@ class AnalyticEngine final : public Engine {
   Vector do_bias(const Vector& q, const Vector& qd) override {
     switch (formulation_) {
       case Formulation::lagrange: return model_.bias(q, qd);
+      case Formulation::fast: return fast_.bias(q, qd);
       case Formulation::rnea:
         return analytic::newton_euler_inverse(arm(), q, qd, Vector::Zero(dof())) - model_.damping_torque(qd);
       default: {
@@ -208,9 +218,10 @@ class AnalyticEngine final : public Engine {
                                                 : analytic::closed_form(arm(), q, qd);
   }
 
-  Vector accel(const Vector& q, const Vector& qd, const Vector& tau) const {
+  Vector accel(const Vector& q, const Vector& qd, const Vector& tau) {
     switch (formulation_) {
       case Formulation::lagrange: return model_.forward_dynamics(q, qd, tau);
+      case Formulation::fast: return fast_.forward(q, qd, tau);
       case Formulation::rnea: return analytic::newton_euler_forward(arm(), q, qd, tau);
       default: {
         const analytic::EquationsOfMotion e = closed(q, qd);
@@ -220,6 +231,7 @@ class AnalyticEngine final : public Engine {
   }
 
   Lagrangian model_;
+  analytic::FastDynamics fast_;  // workspace reused by every call: one per engine
   std::string variant_;
   Formulation formulation_ = Formulation::lagrange;
   Integrator integrator_ = Integrator::rkf78;
