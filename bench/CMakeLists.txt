@@ -1,5 +1,9 @@
-# Speed is measured here, never asserted in unit tests. Run:
-#   ./build/bench_analytic --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+# Speed is measured here, never asserted in unit tests (docs/performance.md).
+# The analytic model's dynamics against N, and the cost exponents:
+#   ./build/bench_analytic --benchmark_repetitions=5 --benchmark_min_time=0.2 \
+#       --benchmark_report_aggregates_only=true --benchmark_out=analytic.json --benchmark_out_format=json
+#   python3 bench/fit_exponents.py analytic.json
+# Raw mj_inverse/mj_forward beside the analytic model: adapters/mujoco/bench_raw_mujoco.cpp.
 add_executable(bench_analytic bench_analytic.cpp)
 target_link_libraries(bench_analytic PRIVATE crossdyn_core benchmark::benchmark crossdyn_warnings)
 

@@ -1,9 +1,22 @@
-// ns per call of the analytic model's inverse and forward dynamics on the
-// default 3-link arm (and on longer chains, to show the O(N^4) cost of the
-// Christoffel-symbol Lagrangian against O(N) Newton-Euler).
+// ns per call of the analytic model's dynamics, side by side in one run:
+//
+//   inverse/...  tau from (q, qd, qdd): the fast model's Newton–Euler pass
+//                (src/analytic/fast_dynamics), the Newton–Euler of
+//                newton_euler.hpp, the Lagrangian, the 3-link closed form;
+//   forward/...  qdd from (q, qd, tau): fast (composite rigid bodies +
+//                Newton–Euler bias + Cholesky), Newton–Euler (n + 1 passes +
+//                LDLT), Lagrangian (Christoffel symbols + LDLT).
+//
+// Each is timed on chains of N = 1, 2, 4, ..., 64 copies of the default
+// arm's links, for the cost exponents (bench/fit_exponents.py), and 3 links
+// is the headline arm. Every model is built once, outside the timed loop.
+// Run (docs/performance.md):
+//   ./build/bench_analytic --benchmark_repetitions=5 --benchmark_min_time=0.2
+//                          --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include "analytic/closed_form.hpp"
+#include "analytic/fast_dynamics.hpp"
 #include "analytic/lagrangian.hpp"
 #include "analytic/newton_euler.hpp"
 #include "model/model_file.hpp"
@@ -15,56 +28,89 @@ using Eigen::VectorXd;
 
 Arm chain(int n) {
   Arm arm = crossdyn::default_arm();
-  arm.links.resize(n, arm.links.back());
+  arm.links.resize(static_cast<std::size_t>(n), arm.links.back());
   return arm;
 }
 
+// The state (inputs are qdd for inverse, tau for forward) [rad, rad/s, ...].
 struct State {
-  VectorXd q, qd, qdd;
+  VectorXd q, qd, x;
   explicit State(int n)
       : q(VectorXd::LinSpaced(n, 0.1, 0.3)),
         qd(VectorXd::LinSpaced(n, 0.5, -0.7)),
-        qdd(VectorXd::LinSpaced(n, 1.0, 3.0)) {}
+        x(VectorXd::LinSpaced(n, 1.0, 3.0)) {}
 };
 
-void BM_LagrangianInverse(benchmark::State& st) {
-  const int n = static_cast<int>(st.range(0));
-  const crossdyn::analytic::Lagrangian model(chain(n));
-  const State s(n);
-  for (auto _ : st) benchmark::DoNotOptimize(model.inverse_dynamics(s.q, s.qd, s.qdd));
+int links(const benchmark::State& st) { return static_cast<int>(st.range(0)); }
+
+void BM_FastInverse(benchmark::State& st) {
+  crossdyn::analytic::FastDynamics model(chain(links(st)));
+  const State s(links(st));
+  VectorXd tau(links(st));
+  for (auto _ : st) {
+    model.inverse(s.q, s.qd, s.x, tau);
+    benchmark::DoNotOptimize(tau.data());
+    benchmark::ClobberMemory();
+  }
 }
-void BM_LagrangianForward(benchmark::State& st) {
-  const int n = static_cast<int>(st.range(0));
-  const crossdyn::analytic::Lagrangian model(chain(n));
-  const State s(n);
-  for (auto _ : st) benchmark::DoNotOptimize(model.forward_dynamics(s.q, s.qd, s.qdd));
+void BM_FastForward(benchmark::State& st) {
+  crossdyn::analytic::FastDynamics model(chain(links(st)));
+  const State s(links(st));
+  VectorXd qdd(links(st));
+  for (auto _ : st) {
+    model.forward(s.q, s.qd, s.x, qdd);
+    benchmark::DoNotOptimize(qdd.data());
+    benchmark::ClobberMemory();
+  }
+}
+void BM_FastMassMatrix(benchmark::State& st) {
+  crossdyn::analytic::FastDynamics model(chain(links(st)));
+  const State s(links(st));
+  for (auto _ : st) benchmark::DoNotOptimize(model.mass_matrix(s.q).data());
 }
 void BM_NewtonEulerInverse(benchmark::State& st) {
-  const int n = static_cast<int>(st.range(0));
-  const Arm arm = chain(n);
-  const State s(n);
-  for (auto _ : st) benchmark::DoNotOptimize(crossdyn::analytic::newton_euler_inverse(arm, s.q, s.qd, s.qdd));
+  const crossdyn::analytic::NewtonEulerT<double> model(chain(links(st)));
+  const State s(links(st));
+  for (auto _ : st) benchmark::DoNotOptimize(model.inverse(s.q, s.qd, s.x));
 }
 void BM_NewtonEulerForward(benchmark::State& st) {
-  const int n = static_cast<int>(st.range(0));
-  const Arm arm = chain(n);
-  const State s(n);
-  for (auto _ : st) benchmark::DoNotOptimize(crossdyn::analytic::newton_euler_forward(arm, s.q, s.qd, s.qdd));
+  const crossdyn::analytic::NewtonEulerT<double> model(chain(links(st)));
+  const State s(links(st));
+  for (auto _ : st) benchmark::DoNotOptimize(model.forward(s.q, s.qd, s.x));
 }
-void BM_ClosedFormInverse3(benchmark::State& st) {
+void BM_LagrangianInverse(benchmark::State& st) {
+  const crossdyn::analytic::Lagrangian model(chain(links(st)));
+  const State s(links(st));
+  for (auto _ : st) benchmark::DoNotOptimize(model.inverse_dynamics(s.q, s.qd, s.x));
+}
+void BM_LagrangianForward(benchmark::State& st) {
+  const crossdyn::analytic::Lagrangian model(chain(links(st)));
+  const State s(links(st));
+  for (auto _ : st) benchmark::DoNotOptimize(model.forward_dynamics(s.q, s.qd, s.x));
+}
+void BM_ClosedFormInverse(benchmark::State& st) {
   const Arm arm = chain(3);
   const State s(3);
   for (auto _ : st) {
     const auto e = crossdyn::analytic::closed_form(arm, s.q, s.qd);
-    benchmark::DoNotOptimize(VectorXd(e.M * s.qdd + e.h + e.G));
+    benchmark::DoNotOptimize(VectorXd(e.M * s.x + e.h + e.G));
   }
 }
 
-BENCHMARK(BM_LagrangianInverse)->Arg(3)->Arg(8);
-BENCHMARK(BM_LagrangianForward)->Arg(3)->Arg(8);
-BENCHMARK(BM_NewtonEulerInverse)->Arg(3)->Arg(8);
-BENCHMARK(BM_NewtonEulerForward)->Arg(3)->Arg(8);
-BENCHMARK(BM_ClosedFormInverse3);
+// N = 1, 2, 4, ..., 64 (3, the headline arm, in between).
+void sizes(benchmark::internal::Benchmark* b) {
+  b->ArgName("N");
+  for (int n : {1, 2, 3, 4, 8, 16, 32, 64}) b->Arg(n);
+}
+
+BENCHMARK(BM_FastInverse)->Name("inverse/fast")->Apply(sizes);
+BENCHMARK(BM_NewtonEulerInverse)->Name("inverse/newton_euler")->Apply(sizes);
+BENCHMARK(BM_LagrangianInverse)->Name("inverse/lagrangian")->Apply(sizes);
+BENCHMARK(BM_ClosedFormInverse)->Name("inverse/closed_form/N:3");
+BENCHMARK(BM_FastForward)->Name("forward/fast")->Apply(sizes);
+BENCHMARK(BM_NewtonEulerForward)->Name("forward/newton_euler")->Apply(sizes);
+BENCHMARK(BM_LagrangianForward)->Name("forward/lagrangian")->Apply(sizes);
+BENCHMARK(BM_FastMassMatrix)->Name("mass_matrix/fast")->Apply(sizes);
 
 }  // namespace
 

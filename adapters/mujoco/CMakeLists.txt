@@ -20,6 +20,18 @@ if(mujoco_FOUND)
     SOURCES mjcf.cpp mujoco_support.cpp mujoco_engine.cpp
     LIBRARIES mujoco::mujoco)
   crossdyn_adapter_summary("mujoco: built (MuJoCo ${mujoco_VERSION})")
+
+  # Raw mj_inverse/mj_forward against the analytic model in one binary
+  # (docs/performance.md), with the benchmarks when Google Benchmark is found.
+  if(CROSSDYN_BUILD_BENCHMARKS)
+    find_package(benchmark QUIET)
+    if(benchmark_FOUND)
+      add_executable(bench_raw_mujoco bench_raw_mujoco.cpp)
+      target_compile_definitions(bench_raw_mujoco PRIVATE CROSSDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+      target_link_libraries(bench_raw_mujoco PRIVATE crossdyn_core mujoco::mujoco benchmark::benchmark
+                                                     crossdyn_warnings)
+    endif()
+  endif()
 else()
   crossdyn_adapter_summary("mujoco: left out (no MuJoCo CMake package found; install libmujoco-dev or set mujoco_DIR)")
 endif()

@@ -26,7 +26,53 @@ FastDynamicsT<Scalar>::FastDynamicsT(const Arm& arm) : geometry_(arm) {
   M_ = Matrix::Zero(dof(), dof());
 }
 
-// R_i exactly as chain_pose (kinematics.hpp) builds it: a run of joints about
+namespace fast_detail {
+
+// B Rot(k, angle), k the link-frame axis: a rotation about x, y or z mixes
+// two columns of B (the third is B's), summed in the order of the Eigen
+// product chain_pose computes (kinematics.hpp); a general axis takes the
+// full product.
+template <class Scalar>
+Matrix3<Scalar> rotate(const Matrix3<Scalar>& B, AxisKind kind, const Vector3<Scalar>& k,
+                       const Scalar& angle) {
+  using std::cos;
+  using std::sin;
+  const Scalar c = cos(angle), s = sin(angle);
+  Matrix3<Scalar> R;
+  switch (kind) {
+    case AxisKind::x:
+      R.col(0) = B.col(0);
+      R.col(1) = B.col(1) * c + B.col(2) * s;
+      R.col(2) = B.col(1) * -s + B.col(2) * c;
+      return R;
+    case AxisKind::y:
+      R.col(0) = B.col(0) * c + B.col(2) * -s;
+      R.col(1) = B.col(1);
+      R.col(2) = B.col(0) * s + B.col(2) * c;
+      return R;
+    case AxisKind::z:
+      R.col(0) = B.col(0) * c + B.col(1) * s;
+      R.col(1) = B.col(0) * -s + B.col(1) * c;
+      R.col(2) = B.col(2);
+      return R;
+    case AxisKind::general: break;
+  }
+  return B * axis_rotation(kind, k, angle);
+}
+
+// R diag(d) Rᵀ, entry (a, b) = Σ_k d_k R_ak R_bk, both triangles.
+template <class Scalar>
+Matrix3<Scalar> rotate_inertia(const Matrix3<Scalar>& R, const Vector3<Scalar>& d) {
+  Matrix3<Scalar> I;
+  for (int a = 0; a < 3; ++a)
+    for (int b = a; b < 3; ++b)
+      I(b, a) = I(a, b) = d[0] * R(a, 0) * R(b, 0) + d[1] * R(a, 1) * R(b, 1) + d[2] * R(a, 2) * R(b, 2);
+  return I;
+}
+
+}  // namespace fast_detail
+
+// R_i as chain_pose (kinematics.hpp) builds it: a run of joints about
 // the same axis turns by the summed angle. ω_i = ω_{i−1} + z_i q̇_i,
 // ω̇_i = ω̇_{i−1} + z_i q̈_i + ω_{i−1} × z_i q̇_i; a point at r from joint i has
 // a = a_i + ω̇_i × r + ω_i × (ω_i × r), a_i that of the joint.
@@ -43,7 +89,7 @@ void FastDynamicsT<Scalar>::kinematics(const In& q, const In& qd, const Scalar* 
       before = R;
       angle = q[i];
     }
-    R = before * axis_rotation(geometry_.kind[i], geometry_.axis[i], angle);
+    R = fast_detail::rotate(before, geometry_.kind[i], geometry_.axis[i], angle);
     Frame& f = frames_[i];
     switch (geometry_.kind[i]) {  // R k_i without multiplying by exact zeros
       case AxisKind::x: f.axis = R.col(0); break;
@@ -53,7 +99,7 @@ void FastDynamicsT<Scalar>::kinematics(const In& q, const In& qd, const Scalar* 
     }
     f.span = geometry_.length[i] * R.col(0);
     f.half = geometry_.length[i] / 2 * R.col(0);
-    f.inertia = R * inertia_[i].asDiagonal() * R.transpose();
+    f.inertia = fast_detail::rotate_inertia(R, inertia_[i]);
     if (!velocities_too) continue;
     const Vec3 spin = f.axis * qd[i];
     alpha += omega.cross(spin);
