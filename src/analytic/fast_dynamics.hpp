@@ -10,6 +10,12 @@
 //   q̈               M q̈ = tau − (C qd + G + D qd) by an in-place Cholesky
 //                   factorisation M = L Lᵀ, O(N³) (N³/6 multiply-adds).
 //
+// An arm whose joints all turn about z (a planar arm) takes the same
+// recursions written in the plane: absolute angles φ_i = q_1 + … + q_i as the
+// Lagrangian uses them, scalar ω and ω̇, Izz only (the z-torques of a planar
+// arm do not see the z component of gravity). About a third of the
+// arithmetic of the 3-D passes; the tests hold both paths to the Lagrangian.
+//
 // Frames follow the contract's "Spatial arms" and kinematics.hpp: R_i built
 // with the same axis_rotation and the same summed angle over runs of equal
 // axes, so a planar arm's link frames are bit for bit the Lagrangian's.
@@ -78,10 +84,16 @@ class FastDynamicsT {
   // included, damping when `damping`) into tau when tau != nullptr, and the
   // lower triangle of M into M_ when crba.
   void tip_to_base(const In& qd, Scalar* tau, bool damping, bool crba);
+  // The same two passes for an arm whose joints all turn about z: planar
+  // vectors, scalar angular velocities, Izz only, absolute angles φ_i.
+  void planar_passes(const In& q, const In& qd, const Scalar* qdd, Scalar* tau, bool damping, bool crba);
+  // Dispatches to planar_passes or kinematics + tip_to_base.
+  void evaluate(const In& q, const In& qd, const Scalar* qdd, Scalar* tau, bool damping, bool crba);
   // M_ = L Lᵀ in place (lower triangle), then rhs ← M⁻¹ rhs.
   void cholesky_solve(Vector& rhs);
 
   ChainGeometry<Scalar> geometry_;
+  bool planar_ = true;           // every joint about z exactly
   std::vector<Scalar> mass_;     // m_i [kg]
   std::vector<Vec3> inertia_;    // (Ixx, Iyy, Izz) about c_i, link frame [kg·m²]
   std::vector<Scalar> damping_;  // d_i [N·m·s/rad]

@@ -22,6 +22,7 @@ FastDynamicsT<Scalar>::FastDynamicsT(const Arm& arm) : geometry_(arm) {
     inertia_.push_back(Vec3(m * (w * w + h * h), m * (a * a + h * h), m * (a * a + w * w)) / Scalar(12));
   }
   gravity_ = Vec3(Scalar(arm.gravity[0]), Scalar(arm.gravity[1]), Scalar(arm.gravity[2]));
+  for (AxisKind k : geometry_.kind) planar_ = planar_ && k == AxisKind::z;
   frames_.resize(arm.links.size());
   M_ = Matrix::Zero(dof(), dof());
 }
@@ -165,6 +166,72 @@ void FastDynamicsT<Scalar>::tip_to_base(const In& qd, Scalar* tau, bool damping,
   }
 }
 
+// kinematics and tip_to_base for joints all about z, in the plane: span l_i
+// and half h_i are a_i (cos φ_i, sin φ_i) and half that; ẑ × r = (−r_y, r_x);
+// ω × I ω = 0 (ω along z, a principal axis); the composite's inertia about
+// joint i is its zz entry J, shifted by m |l|² + 2 l·s; (l_j × (ẑ × s))_z = l_j·s.
+template <class Scalar>
+void FastDynamicsT<Scalar>::planar_passes(const In& q, const In& qd, const Scalar* qdd, Scalar* tau,
+                                          bool damping, bool crba) {
+  using std::cos;
+  using std::sin;
+  const int n = dof();
+  Scalar phi(0), omega(0), alpha(0), ax(0), ay(0);  // joint acceleration (ax, ay) [m/s²]
+  for (int i = 0; i < n; ++i) {
+    phi = i == 0 ? q[0] : phi + q[i];
+    const Scalar c = cos(phi), s = sin(phi), a = geometry_.length[i], half = a / 2;
+    Frame& f = frames_[i];
+    f.span = Vec3(a * c, a * s, Scalar(0));
+    f.half = Vec3(half * c, half * s, Scalar(0));
+    if (!tau) continue;
+    omega += qd[i];
+    if (qdd) alpha += qdd[i];
+    const Scalar w2 = omega * omega;
+    f.omega.z() = omega;
+    f.alpha.z() = alpha;
+    f.a_com.x() = ax - alpha * f.half.y() - w2 * f.half.x();
+    f.a_com.y() = ay + alpha * f.half.x() - w2 * f.half.y();
+    ax += -alpha * f.span.y() - w2 * f.span.x();
+    ay += alpha * f.span.x() - w2 * f.span.y();
+  }
+  Scalar fx(0), fy(0), nz(0);         // Newton–Euler, from the child
+  Scalar m_c(0), sx(0), sy(0), J(0);  // composite about the current joint
+  for (int i = n - 1; i >= 0; --i) {
+    const Frame& k = frames_[i];
+    const Scalar lx = k.span.x(), ly = k.span.y(), hx = k.half.x(), hy = k.half.y(), m = mass_[i];
+    if (tau) {
+      const Scalar ix = m * (k.a_com.x() - gravity_.x()), iy = m * (k.a_com.y() - gravity_.y());
+      const Scalar moment = inertia_[i].z() * k.alpha.z() + (hx * iy - hy * ix) + nz + (lx * fy - ly * fx);
+      tau[i] = moment + (damping ? damping_[i] * qd[i] : Scalar(0));
+      fx += ix;
+      fy += iy;
+      nz = moment;
+    }
+    if (!crba) continue;
+    J += m_c * (lx * lx + ly * ly) + 2 * (lx * sx + ly * sy);
+    sx += m_c * lx;
+    sy += m_c * ly;
+    J += inertia_[i].z() + m * (hx * hx + hy * hy);
+    sx += m * hx;
+    sy += m * hy;
+    m_c += m;
+    Scalar moment = J;
+    M_(i, i) = moment;
+    for (int j = i - 1; j >= 0; --j) {
+      moment += frames_[j].span.x() * sx + frames_[j].span.y() * sy;
+      M_(i, j) = moment;
+    }
+  }
+}
+
+template <class Scalar>
+void FastDynamicsT<Scalar>::evaluate(const In& q, const In& qd, const Scalar* qdd, Scalar* tau, bool damping,
+                                     bool crba) {
+  if (planar_) return planar_passes(q, qd, qdd, tau, damping, crba);
+  kinematics(q, qd, qdd, tau != nullptr);
+  tip_to_base(qd, tau, damping, crba);
+}
+
 // Cholesky–Banachiewicz on the lower triangle of M_, then L y = rhs and
 // Lᵀ x = y. M is symmetric positive definite for any real arm; a state that
 // is not finite gives NaN here, which the caller's divergence check reports.
@@ -195,8 +262,7 @@ void FastDynamicsT<Scalar>::cholesky_solve(Vector& rhs) {
 template <class Scalar>
 void FastDynamicsT<Scalar>::forward(const In& q, const In& qd, const In& tau, Vector& qdd) {
   qdd.resize(dof());
-  kinematics(q, qd, nullptr, true);
-  tip_to_base(qd, qdd.data(), true, true);  // qdd holds C qd + G + D qd for now
+  evaluate(q, qd, nullptr, qdd.data(), true, true);  // qdd holds C qd + G + D qd for now
   qdd = tau - qdd;
   cholesky_solve(qdd);
 }
@@ -211,8 +277,7 @@ auto FastDynamicsT<Scalar>::forward(const In& q, const In& qd, const In& tau) ->
 template <class Scalar>
 void FastDynamicsT<Scalar>::inverse(const In& q, const In& qd, const In& qdd, Vector& tau) {
   tau.resize(dof());
-  kinematics(q, qd, qdd.data(), true);
-  tip_to_base(qd, tau.data(), true, false);
+  evaluate(q, qd, qdd.data(), tau.data(), true, false);
 }
 
 template <class Scalar>
@@ -224,8 +289,7 @@ auto FastDynamicsT<Scalar>::inverse(const In& q, const In& qd, const In& qdd) ->
 
 template <class Scalar>
 auto FastDynamicsT<Scalar>::mass_matrix(const In& q) -> const Matrix& {
-  kinematics(q, q, nullptr, false);
-  tip_to_base(q, nullptr, false, true);
+  evaluate(q, q, nullptr, nullptr, false, true);
   for (int i = 0; i < dof(); ++i)
     for (int j = 0; j < i; ++j) M_(j, i) = M_(i, j);
   return M_;
@@ -234,8 +298,7 @@ auto FastDynamicsT<Scalar>::mass_matrix(const In& q) -> const Matrix& {
 template <class Scalar>
 void FastDynamicsT<Scalar>::bias(const In& q, const In& qd, Vector& out) {
   out.resize(dof());
-  kinematics(q, qd, nullptr, true);
-  tip_to_base(qd, out.data(), false, false);
+  evaluate(q, qd, nullptr, out.data(), false, false);
 }
 
 template <class Scalar>

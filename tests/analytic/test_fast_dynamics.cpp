@@ -1,7 +1,9 @@
 // The fast dynamics (composite rigid bodies, Newton–Euler bias, Cholesky;
 // src/analytic/fast_dynamics.hpp) against the Lagrangian, an independent
 // formulation (Jacobians and Christoffel symbols), on random planar and
-// spatial arms of 1 to 8 links and on the committed spatial models.
+// spatial arms of 1 to 8 links and on the committed models. Planar arms (all
+// joints about z) take the fast model's planar passes, the others its 3-D
+// passes, so both are held to the Lagrangian here.
 #include <gtest/gtest.h>
 
 #include <cstdio>
