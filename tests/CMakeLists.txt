@@ -15,8 +15,11 @@ add_executable(foundation_tests
   analytic/test_lagrangian_properties.cpp
   analytic/test_closed_form.cpp
   analytic/test_sympy_reference.cpp
+  analytic/test_sympy_spatial_reference.cpp
   analytic/test_spatial_contract.cpp
   analytic/test_analytic_engine.cpp
+  analytic/test_spatial_properties.cpp
+  analytic/test_spatial_reductions.cpp
   analytic/test_integrators.cpp
   analytic/test_fast_dynamics.cpp
   model/test_model_file.cpp
