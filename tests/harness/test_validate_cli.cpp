@@ -56,7 +56,7 @@ TEST_F(Validate, CiSuitePassesAndWritesJunit) {
     ++unresolved;
     for (const auto& s : results["scenarios"])
       for (const auto& run : s["runs"])
-        if (s["name"] == c["scenario"] && run["engine"] == c["engine"]) {
+        if (s["name"] == c["scenario"] && s["model"] == c["model"] && run["engine"] == c["engine"]) {
           EXPECT_LT(c["measured"].get<double>(), 3.0 * run["metrics"]["reference_error"].get<double>());
         }
   }
@@ -65,24 +65,34 @@ TEST_F(Validate, CiSuitePassesAndWritesJunit) {
   // Convergence orders measured: ~1 for Euler variants and ODE, ~4 for RK4
   // and Simbody's RK-Merson, ~2 for Verlet. The order each engine declares
   // is in the results; check it against the stepper's name too, so an
-  // engine declaring the wrong order cannot pass on its own say-so.
+  // engine declaring the wrong order cannot pass on its own say-so. Only
+  // where the suite checks the order: its `none` entries (ode:quickstep on
+  // arm3d) are measured disagreements, explained beside them.
   auto order_of = [](const std::string& e) {
     if (e.find("rk4") != std::string::npos || e == "simbody:rkm") return 4.0;
     if (e == "simbody:verlet") return 2.0;
     return 1.0;
+  };
+  auto checked = [&](const std::string& engine, const std::string& model) {
+    for (const auto& c : results["checks"])
+      if (c["scenario"] == "timestep_sweep" && c["metric"] == "convergence_order_error" &&
+          c["engine"] == engine && c["model"] == model)
+        return true;
+    return false;
   };
   int sweeps = 0;
   for (const auto& s : results["scenarios"]) {
     if (s["name"] != "timestep_sweep") continue;
     for (const auto& run : s["runs"]) {
       const std::string e = run["engine"];
+      if (!checked(e, s["model"])) continue;
       const double order = run["metrics"]["convergence_order"];
       EXPECT_EQ(run["metrics"]["expected_order"].get<double>(), order_of(e)) << e;
-      EXPECT_NEAR(order, order_of(e), 0.15) << e;
+      EXPECT_NEAR(order, order_of(e), 0.15) << e << " on " << s["model"];
       ++sweeps;
     }
   }
-  EXPECT_GE(sweeps, 10);
+  EXPECT_GE(sweeps, 20) << "both models' sweeps are checked";
 }
 
 TEST_F(Validate, HandoutSuiteFailsOnTheWrongTermsOnly) {
