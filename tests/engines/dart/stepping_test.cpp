@@ -42,7 +42,7 @@ TEST(DartStepping, EulerIsAnalyticEulerToRoundOff) {
     worst = std::max(worst, max_abs(dart->q() - euler->q()));
   }
   std::printf("dart:euler vs analytic:euler, arm3, 2 s at dt 1e-4: max |dq| = %.3g rad\n", worst);
-  EXPECT_LT(worst, 1e-12);  // round-off, amplified by the chaotic arm: measured 3.6e-15
+  EXPECT_LT(worst, 1e-12);  // round-off, amplified by the chaotic arm: measured 2.4e-14
   EXPECT_GT(max_abs(dart->q() - kQ0), 0.1) << "the arm did not move";
 }
 
