@@ -66,6 +66,14 @@ void check_steps(ScenarioInput& in, const TrajectorySetup& setup, double dt) {
   if (setup.duration / dt > 1e9) in.fail("duration", "more than 1e9 steps of dt");
 }
 
+std::shared_ptr<const TrajectorySetup> read_base_trajectory(ScenarioInput& in) {
+  const std::string base = in.text("base", "free_swing");
+  const ScenarioType* b = find_scenario_type(base);
+  if (!b || !b->trajectory)
+    in.fail("base", "must be a trajectory scenario (" + scenario_type_names(true) + ")");
+  return b->trajectory(in);
+}
+
 double read_step(ScenarioInput& in, const TrajectorySetup& setup) {
   const double dt = in.positive("dt", 1e-3);
   check_steps(in, setup, dt);

@@ -61,6 +61,11 @@ struct TrajectorySetup {
 // duration, sample_interval, divergence_threshold. The step (dt, or a
 // sweep's dts) is read by the scenario that runs the base.
 TrajectorySetup read_trajectory(ScenarioInput& in, const std::string& base);
+// The trajectory setup of the scenario named by key `base` (default
+// free_swing), for scenarios that rerun a base (timestep_sweep,
+// integrator_matched); a name that is not a trajectory base is an input
+// error on that key.
+std::shared_ptr<const TrajectorySetup> read_base_trajectory(ScenarioInput& in);
 // Reads `dt` (default 1e-3 s) and checks duration / dt <= 1e9.
 double read_step(ScenarioInput& in, const TrajectorySetup& setup);
 // Checks that `duration / dt` is at most 1e9 steps.

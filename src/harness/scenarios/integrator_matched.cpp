@@ -78,11 +78,7 @@ ScenarioType make_type() {
                {"matched_energy_max", "1", "max |E − E_twin| / energy scale"}};
   t.headline = "matched_trajectory_max_error";
   t.parse = [](ScenarioInput& in) -> std::unique_ptr<Scenario> {
-    const std::string base = in.text("base", "free_swing");
-    const ScenarioType* b = find_scenario_type(base);
-    if (!b || !b->trajectory)
-      in.fail("base", "must be a trajectory scenario (" + scenario_type_names(true) + ")");
-    std::shared_ptr<const TrajectorySetup> setup = b->trajectory(in);
+    std::shared_ptr<const TrajectorySetup> setup = read_base_trajectory(in);
     const double dt = read_step(in, *setup);
     return std::make_unique<IntegratorMatched>(setup, dt);
   };

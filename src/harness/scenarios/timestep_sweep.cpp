@@ -127,11 +127,7 @@ ScenarioType make_type() {
   t.timing_series = {"steps_per_second"};
   t.headline = "convergence_order";
   t.parse = [](ScenarioInput& in) -> std::unique_ptr<Scenario> {
-    const std::string base = in.text("base", "free_swing");
-    const ScenarioType* b = find_scenario_type(base);
-    if (!b || !b->trajectory)
-      in.fail("base", "must be a trajectory scenario (" + scenario_type_names(true) + ")");
-    std::shared_ptr<const TrajectorySetup> setup = b->trajectory(in);
+    std::shared_ptr<const TrajectorySetup> setup = read_base_trajectory(in);
     const std::vector<double> dts = in.positives("dts", 2);
     for (double dt : dts) check_steps(in, *setup, dt);
     return std::make_unique<TimestepSweep>(setup, dts);
