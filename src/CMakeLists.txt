@@ -85,6 +85,8 @@ add_library(crossdyn_report STATIC
   report/plots.cpp
   report/gnuplot.cpp
   report/figures.cpp
+  report/values.cpp
+  report/overview.cpp
   report/content.cpp
   report/html.cpp
   report/markdown.cpp

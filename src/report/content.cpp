@@ -1,5 +1,8 @@
 #include "report/content.hpp"
 
+#include "report/overview.hpp"
+#include "report/values.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -69,15 +72,9 @@ std::string check_line(const Json& c, bool several) {
   return line;
 }
 
+// The failed and unresolved checks, one line each (under the overview).
 void summary(Document& doc, const Json& r) {
-  doc.heading(2, "Summary");
-  const Json& s = r["summary"];
   const bool several = several_models(r);
-  doc.paragraph("Checks: " + str(s, "pass", "0") + " pass, " + str(s, "fail", "0") + " fail, " +
-                str(s, "unresolved", "0") + " unresolved, " + str(s, "skip", "0") + " skip" +
-                (str(s, "missing", "0") != "0" ? ", " + str(s, "missing") + " missing (allowed)" : "") +
-                ", over " + std::to_string(r["models"].size()) + (several ? " models" : " model") +
-                (several ? " (each has its own section below)." : "."));
   std::vector<std::string> bad;
   for (const Json& c : r["checks"]) {
     const std::string status = str(c, "status");
@@ -208,23 +205,12 @@ void setup(Document& doc, const Json& r) {
 
   doc.heading(3, "Defaults audit");
   doc.paragraph(
-      "Every setting that changes the physics, per engine: the engine's own default, what crossdyn used, and "
-      "why. \"overridden\" marks a value crossdyn changed from the engine's default.");
-  for (const Json& e : r["engines"]) {
-    if (!e.contains("info") || !e["info"].contains("settings")) continue;
-    doc.heading(4, str(e, "label") + " — " + str(e["info"], "library") + " " + str(e["info"], "version"));
-    Table t;
-    t.header = {"setting", "crossdyn used", "engine default", "overridden", "note"};
-    for (const Json& s : e["info"]["settings"]) {
-      const bool over = s.value("overridden", false);
-      t.rows.push_back({{str(s, "name")},
-                        {str(s, "value")},
-                        {str(s, "engine_default")},
-                        {over ? "overridden" : "default", over ? Mark::overridden : Mark::none},
-                        {str(s, "note")}});
-    }
-    doc.table(t);
-  }
+      "Every setting that changes the physics: what crossdyn used, per engine, and \"(default X)\" where "
+      "that differs from the engine's own default X, compared as numbers (so 0 0 0 against a default of 0 "
+      "is the default). Settings some engine overrides come first; settings every engine leaves at its "
+      "default are at the end. Numbers are in the shortest form that reads back exactly. Hover a cell in "
+      "the HTML report for why.");
+  doc.collapsed_table("Defaults audit: a row per setting, a column per engine", defaults_table(r));
 }
 
 // ---- models -----------------------------------------------------------------
@@ -440,9 +426,79 @@ std::vector<std::string> notes(const Json& sc) {
   return out;
 }
 
+// A scenario's plots as figures: the panels of one figure spec together.
+struct NamedFigure {
+  std::string name, title;  // the spec's name, its title
+  Figure figure;
+};
+
+std::vector<NamedFigure> figure_blocks(const ScenarioFigures& figures) {
+  std::vector<NamedFigure> out;
+  for (const Plot& p : figures.plots) {
+    if (out.empty() || out.back().name != p.figure || p.panel.empty()) {
+      std::string title = p.title;
+      if (!p.panel.empty()) title = title.substr(0, title.rfind(" — "));
+      out.push_back({p.figure, title, Figure{title, p.caption, {}, {}, {}}});
+      if (!p.panel.empty())
+        out.back().figure.caption += " One panel per engine family (" + std::to_string(kMaxCurves) +
+                                     " engines at most in each), so every curve can be told apart.";
+    }
+    Figure& f = out.back().figure;
+    f.images.push_back(image_path(p));
+    f.scripts.push_back(script_path(p));
+    for (const Curve& c : p.curves)
+      if (std::find(f.data.begin(), f.data.end(), c.data) == f.data.end()) f.data.push_back(c.data);
+    if (!p.bars.data.empty() && std::find(f.data.begin(), f.data.end(), p.bars.data) == f.data.end())
+      f.data.push_back(p.bars.data);
+  }
+  return out;
+}
+
+// The entry of `type` on the first model whose figure `name` the overview shows.
+bool is_headline(const Json& r, const Json& sc, const std::string& name) {
+  const std::string first = r["models"].empty() ? "" : str(r["models"][0], "name");
+  if (str(sc, "model", first) != first) return false;
+  const std::string type = str(sc.value("params", Json::object()), "type");
+  for (const auto& [t, n] : headline_figures())
+    if (t == type && n == name) {
+      // Only the first entry of that type on the first model.
+      for (const Json& other : r["scenarios"])
+        if (str(other, "model", first) == first && str(other.value("params", Json::object()), "type") == type)
+          return &other == &sc;
+    }
+  return false;
+}
+
+void overview(Document& doc, const Json& r, const std::vector<ScenarioFigures>& figures) {
+  doc.heading(2, "Overview");
+  const Json& s = r["summary"];
+  doc.paragraph("Checks: " + str(s, "pass", "0") + " pass, " + str(s, "fail", "0") + " fail, " +
+                str(s, "unresolved", "0") + " unresolved, " + str(s, "skip", "0") + " skip" +
+                (str(s, "missing", "0") != "0" ? ", " + str(s, "missing") + " missing (allowed)" : "") + ".");
+  doc.paragraph(
+      "Each cell is an engine's worst verdict on that scenario" +
+      std::string(several_models(r) ? " and model" : "") +
+      ", with its figure: measured / threshold of the check that failed, or of the passing check closest to "
+      "its bound. \"unresolved\": within 3× the reference's own error. \"ran\": no threshold, the run "
+      "completed. Click a cell for the scenario's details; hover it for the metric.");
+  doc.table(verdict_matrix(r));
+  bool heading = false;
+  for (const auto& [type, name] : headline_figures())
+    for (std::size_t i = 0; i < r["scenarios"].size() && i < figures.size(); ++i) {
+      const Json& sc = r["scenarios"][i];
+      if (str(sc.value("params", Json::object()), "type") != type || !is_headline(r, sc, name)) continue;
+      for (const NamedFigure& f : figure_blocks(figures[i]))
+        if (f.name == name) {
+          if (!heading) doc.heading(3, "Headline plots"), heading = true;
+          doc.figure(f.figure);
+        }
+      break;
+    }
+}
+
 void scenario_section(Document& doc, const Json& r, const Json& sc, const ScenarioFigures* figures) {
   const Json params = sc.value("params", Json::object());
-  doc.heading(3, scenario_label(r, sc) + " (" + str(params, "type") + ")");
+  doc.heading(3, scenario_heading(r, sc));
   doc.paragraph("Parameters: " + params_text(sc) + ".");
   std::string th;
   for (const auto& [key, value] : object_items(sc, "thresholds"))
@@ -462,12 +518,12 @@ void scenario_section(Document& doc, const Json& r, const Json& sc, const Scenar
   doc.table(sc.contains("table") && sc["table"].is_array() ? spec_table(sc) : metrics_table(sc));
   if (const auto n = notes(sc); !n.empty()) doc.list(n);
   if (figures)
-    for (const Plot& p : figures->plots) {
-      Figure f{p.title, p.caption, image_path(p), {}, script_path(p)};
-      for (const Curve& c : p.curves)
-        if (std::find(f.data.begin(), f.data.end(), c.data) == f.data.end()) f.data.push_back(c.data);
-      if (!p.bars.data.empty()) f.data.push_back(p.bars.data);
-      doc.figure(f);
+    for (const NamedFigure& f : figure_blocks(*figures)) {
+      if (is_headline(r, sc, f.name)) {
+        doc.paragraph("Plot \"" + f.title + "\": in the overview at the top.");
+        continue;
+      }
+      doc.figure(f.figure);
     }
 }
 
@@ -561,8 +617,9 @@ Document build_document(const Json& results, const std::vector<ScenarioFigures>&
                 std::string(several_models(results) ? "s " : " ") + arms + ". Suite " + str(p, "suite_file") +
                 " (SHA-1 " + str(p, "suite_sha1") + "), crossdyn " + str(p, "crossdyn_version") + ", run " +
                 str(p, "date") + ".");
-  setup(doc, results);
+  overview(doc, results, figures);
   summary(doc, results);
+  setup(doc, results);
   for (const Json& m : results["models"]) model_section(doc, results, m, figures);
   reproducibility(doc, results, info);
   return doc;

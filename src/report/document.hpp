@@ -13,11 +13,12 @@ namespace crossdyn::report {
 enum class Mark { none, pass, fail, skip, unresolved, na, overridden };
 
 struct Cell {
-  Cell(std::string text_ = "", Mark mark_ = Mark::none, std::string note_ = "")
-      : text(std::move(text_)), mark(mark_), note(std::move(note_)) {}
+  Cell(std::string text_ = "", Mark mark_ = Mark::none, std::string note_ = "", std::string link_ = "")
+      : text(std::move(text_)), mark(mark_), note(std::move(note_)), link(std::move(link_)) {}
   std::string text;
   Mark mark = Mark::none;
   std::string note;  // why (a check's reason, an n/a's cause): hover text in HTML
+  std::string link;  // the text of a heading this cell links to, or ""
 };
 
 struct Table {
@@ -26,10 +27,12 @@ struct Table {
 };
 
 // A plot: its image and data files, paths relative to the report directory.
+// Small multiples (one panel per engine family) have several images.
 struct Figure {
-  std::string title, caption, image;
-  std::vector<std::string> data;  // CSVs plotted
-  std::string script;             // the gnuplot script that drew it
+  std::string title, caption;
+  std::vector<std::string> images;
+  std::vector<std::string> data;     // CSVs plotted
+  std::vector<std::string> scripts;  // the gnuplot scripts that drew them
 };
 
 struct Block {
@@ -40,6 +43,8 @@ struct Block {
   std::vector<std::string> items;  // list items
   Table table;
   Figure figure;
+
+  bool collapsed = false;  // table: shown folded (HTML <details>), `text` its summary line
 
   Block(Kind k, int lvl = 0, std::string txt = "") : kind(k), level(lvl), text(std::move(txt)) {}
 };
@@ -63,6 +68,13 @@ struct Document {
     b.table = std::move(t);
     blocks.push_back(std::move(b));
   }
+  // A table folded away under a one-line summary (HTML <details>; Markdown too).
+  void collapsed_table(std::string summary, Table t) {
+    Block b{Block::Kind::table, 0, std::move(summary)};
+    b.table = std::move(t);
+    b.collapsed = true;
+    blocks.push_back(std::move(b));
+  }
   void figure(Figure f) {
     Block b{Block::Kind::figure};
     b.figure = std::move(f);
@@ -74,5 +86,10 @@ struct Document {
 // the HTML embeds (as data: URIs, so index.html stands alone).
 std::string render_html(const Document& doc, const std::string& dir);
 std::string render_markdown(const Document& doc);
+
+// A heading's anchor: in index.html (file_stem of its text) and as GitHub
+// derives it for report.md (lower case, punctuation dropped, spaces to '-').
+std::string html_anchor(const std::string& heading);
+std::string markdown_anchor(const std::string& heading);
 
 }  // namespace crossdyn::report

@@ -24,14 +24,11 @@ bool flag_of(const Json& spec, const char* key, bool fallback) {
   return spec.contains(key) && spec[key].is_boolean() ? spec[key].get<bool>() : fallback;
 }
 
-// An engine's colour is its index in the results' engine list, so it is the
+// Each engine's colour is its place in its family's panel, so it is the
 // same in every plot of a report.
 struct Palette {
-  const std::vector<std::string>& engines;
-  int of(const std::string& engine) const {
-    const auto it = std::find(engines.begin(), engines.end(), engine);
-    return static_cast<int>(it - engines.begin());  // engines.size() for an unknown one
-  }
+  const EngineGroups& groups;
+  int of(const std::string& engine) const { return groups.color_of(engine); }
 };
 
 bool has_finite(const Json& column) {
@@ -148,8 +145,8 @@ Plot curves_plot(const Json& sc, const Json& spec, const std::string& label, con
   double xmin = INFINITY, xmax = -INFINITY;
   for (const RunData& r : runs) {
     if (!r.finite(x) || !r.finite(y)) continue;
-    p.curves.push_back(
-        {legend(text_of(spec, "legend"), r), r.file, r.column(x), r.column(y), abs_y, points, r.colour});
+    p.curves.push_back({legend(text_of(spec, "legend"), r), r.file, r.column(x), r.column(y), abs_y, points,
+                        r.colour, r.engine});
     for (const Json& v : r.series()[x])
       if (std::isfinite(number_or_nan(v)))
         xmin = std::min(xmin, number_or_nan(v)), xmax = std::max(xmax, number_or_nan(v));
@@ -166,7 +163,7 @@ Plot curves_plot(const Json& sc, const Json& spec, const std::string& label, con
     for (const RunData& r : runs)
       if (r.finite(x) && r.finite(key)) {
         p.curves.push_back({text_of(spec["reference_series"], "label"), r.file, r.column(x), r.column(key),
-                            false, points, -1});
+                            false, points, -1, ""});
         break;
       }
   }
@@ -247,7 +244,120 @@ Plot bars_plot(const Json& sc, const Json& spec, const std::string& label, const
   return p;
 }
 
+// One plot per engine family that has something in `full`.
+std::vector<Plot> panels(const Plot& full, const EngineGroups& groups, Names& names) {
+  if (groups.panels.size() <= 1) {
+    return {full};
+  }
+  std::vector<Plot> out;
+  for (std::size_t k = 0; k < groups.panels.size(); ++k) {
+    const int panel = static_cast<int>(k);
+    Plot p = full;
+    p.panel = groups.panels[k];
+    p.name = names.unique(full.name + "__" + std::to_string(k + 1));
+    p.title = full.title + " — " + groups.panels[k];
+    p.width = 720, p.height = 460;
+    std::erase_if(p.curves,
+                  [&](const Curve& c) { return !c.engine.empty() && groups.panel_of(c.engine) != panel; });
+    Bars b = full.bars;
+    b.columns.clear(), b.titles.clear(), b.colors.clear();
+    for (std::size_t i = 0; i < full.bars.columns.size(); ++i)
+      if (groups.panel_of(full.bars.titles[i]) == panel) {
+        b.columns.push_back(full.bars.columns[i]);
+        b.titles.push_back(full.bars.titles[i]);
+        b.colors.push_back(full.bars.colors[i]);
+      }
+    p.bars = b;
+    const bool any =
+        std::any_of(p.curves.begin(), p.curves.end(), [](const Curve& c) { return !c.engine.empty(); });
+    if (any || !p.bars.columns.empty()) out.push_back(std::move(p));
+  }
+  return out;
+}
+
+std::string family_of(const Json& e) {
+  const Json info = e.value("info", Json::object());
+  if (info.value("precision", "") == "float32") return "single precision";
+  if (info.value("coordinates", "") == "maximal") return "maximal coordinates";
+  const Json order = info.value("integrator_order", Json());
+  if (order.is_number() && order.get<double>() >= 3) return "reduced coordinates, order ≥ 3";
+  return "reduced coordinates, order ≤ 2";
+}
+
 }  // namespace
+
+int EngineGroups::panel_of(const std::string& engine) const {
+  for (const auto& [e, p] : engine_panel)
+    if (e == engine) return p;
+  return -1;
+}
+int EngineGroups::color_of(const std::string& engine) const {
+  for (const auto& [e, c] : engine_color)
+    if (e == engine) return c;
+  return static_cast<int>(engine_color.size());
+}
+
+EngineGroups engine_groups(const Json& engines) {
+  EngineGroups g;
+  std::vector<std::string> labels;
+  for (const Json& e : engines)
+    if (e.contains("label") && e["label"].is_string()) labels.push_back(e["label"].get<std::string>());
+  if (labels.size() <= kMaxCurves) {
+    g.panels = {"all engines"};
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      g.engine_panel.emplace_back(labels[i], 0);
+      g.engine_color.emplace_back(labels[i], static_cast<int>(i));
+    }
+    return g;
+  }
+  // Families in the order their first engine appears.
+  std::vector<std::pair<std::string, std::vector<std::string>>> families;
+  for (const Json& e : engines) {
+    if (!e.contains("label") || !e["label"].is_string()) continue;
+    const std::string f = family_of(e);
+    auto it = std::find_if(families.begin(), families.end(), [&](const auto& x) { return x.first == f; });
+    if (it == families.end()) families.push_back({f, {}}), it = families.end() - 1;
+    it->second.push_back(e["label"].get<std::string>());
+  }
+  // Cut a family too large for one plot into even parts.
+  std::vector<std::pair<std::string, std::vector<std::string>>> parts;
+  for (const auto& [name, members] : families) {
+    const std::size_t n = (members.size() + kMaxCurves - 1) / kMaxCurves;
+    const std::size_t each = (members.size() + n - 1) / n;
+    for (std::size_t k = 0; k < n; ++k) {
+      std::vector<std::string> part(
+          members.begin() + static_cast<std::ptrdiff_t>(k * each),
+          members.begin() + static_cast<std::ptrdiff_t>(std::min(members.size(), (k + 1) * each)));
+      parts.push_back(
+          {n > 1 ? name + " (" + std::to_string(k + 1) + " of " + std::to_string(n) + ")" : name, part});
+    }
+  }
+  // Merge the smallest neighbours while they fit together.
+  for (bool merged = true; merged;) {
+    merged = false;
+    std::size_t best = parts.size();
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i)
+      if (parts[i].second.size() + parts[i + 1].second.size() <= kMaxCurves &&
+          (best == parts.size() || parts[i].second.size() + parts[i + 1].second.size() <
+                                       parts[best].second.size() + parts[best + 1].second.size()))
+        best = i;
+    if (best < parts.size()) {
+      parts[best].first += " · " + parts[best + 1].first;
+      parts[best].second.insert(parts[best].second.end(), parts[best + 1].second.begin(),
+                                parts[best + 1].second.end());
+      parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(best) + 1);
+      merged = true;
+    }
+  }
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    g.panels.push_back(parts[k].first);
+    for (std::size_t i = 0; i < parts[k].second.size(); ++i) {
+      g.engine_panel.emplace_back(parts[k].second[i], static_cast<int>(k));
+      g.engine_color.emplace_back(parts[k].second[i], static_cast<int>(i));
+    }
+  }
+  return g;
+}
 
 std::string Names::unique(const std::string& wanted) {
   std::string name = file_stem(wanted);
@@ -257,16 +367,23 @@ std::string Names::unique(const std::string& wanted) {
 }
 
 ScenarioFigures scenario_figures(const Json& scenario, const std::string& label, const std::string& stem,
-                                 const std::vector<std::string>& engines, Names& names) {
+                                 const EngineGroups& groups, Names& names) {
   ScenarioFigures out;
-  const Palette palette{engines};
+  const Palette palette{groups};
   const std::vector<RunData> runs = write_runs(scenario, stem, names, palette, out);
-  for (const Json& spec : scenario.value("figures", Json::array())) {
+  const Json specs = scenario.value("figures", Json::array());
+  bool work_energy = false;
+  for (const Json& spec : specs) work_energy |= text_of(spec, "y") == "work_energy_residual";
+  for (const Json& spec : specs) {
     const std::string kind = text_of(spec, "kind");
-    if (kind == "curves")
-      out.plots.push_back(curves_plot(scenario, spec, label, stem, runs, names));
-    else if (kind == "bars")
-      out.plots.push_back(bars_plot(scenario, spec, label, stem, names, palette, out));
+    if (work_energy && text_of(spec, "y") == "energy_drift") continue;
+    std::vector<Plot> plots;
+    if (kind != "curves" && kind != "bars") continue;
+    Plot full = kind == "curves" ? curves_plot(scenario, spec, label, stem, runs, names)
+                                 : bars_plot(scenario, spec, label, stem, names, palette, out);
+    full.figure = text_of(spec, "name");
+    plots = panels(full, groups, names);
+    for (Plot& p : plots) out.plots.push_back(std::move(p));
   }
   // Drop plots with nothing to draw (gnuplot refuses an empty plot).
   std::erase_if(out.plots, [](const Plot& p) { return p.curves.empty() && p.bars.columns.empty(); });

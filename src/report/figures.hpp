@@ -32,11 +32,33 @@ class Names {
   std::set<std::string> used_;
 };
 
+// No plot draws more than this many engines: beyond it the colours stop
+// being told apart, so a figure becomes small multiples.
+constexpr std::size_t kMaxCurves = 6;
+
+// The results' engines in families, each drawn as one panel of a figure
+// when there are more than kMaxCurves engines: single precision, maximal
+// coordinates, reduced coordinates of order >= 3, reduced of order <= 2
+// (the same family lines up with the same colours in every figure). A
+// family larger than kMaxCurves is cut into even parts; families that fit
+// together in kMaxCurves are merged. With kMaxCurves engines or fewer,
+// one panel holds all.
+struct EngineGroups {
+  std::vector<std::string> panels;                        // panel titles, in order
+  std::vector<std::pair<std::string, int>> engine_panel;  // engine label -> panel
+  std::vector<std::pair<std::string, int>> engine_color;  // engine label -> colour in its panel
+  int panel_of(const std::string& engine) const;
+  int color_of(const std::string& engine) const;
+};
+EngineGroups engine_groups(const Json& engines);
+
 // `label` heads each plot title ("free_swing", or "free_swing on arm2");
-// `stem` prefixes its files; `engines` are the labels of the results'
-// engines, whose order gives each engine its colour in every plot. Every
-// ok run's series are written as one CSV (data/STEM__ENGINE.csv).
+// `stem` prefixes its files. Every ok run's series are written as one CSV
+// (data/STEM__ENGINE.csv). A figure spec gives one plot per engine family
+// with data (Plot::figure, Plot::panel). A relative-energy-drift plot is
+// left out when the entry also plots a work-energy residual: there the
+// energy changes by the work done, so its "drift" measures nothing.
 ScenarioFigures scenario_figures(const Json& scenario, const std::string& label, const std::string& stem,
-                                 const std::vector<std::string>& engines, Names& names);
+                                 const EngineGroups& groups, Names& names);
 
 }  // namespace crossdyn::report

@@ -30,6 +30,11 @@ td.overridden { background: #ddf4ff !important; font-weight: bold; }
 td[title] { cursor: help; }
 figure { margin: 1.2em 0 2em; }
 figure img { max-width: 100%; height: auto; border: 1px solid #d0d7de; }
+.panels { display: flex; flex-wrap: wrap; gap: 8px; }
+.panels img { max-width: calc(50% - 8px); }
+td a { color: inherit; text-decoration: none; display: block; }
+td a:hover { text-decoration: underline; }
+details > summary { cursor: pointer; font-weight: 600; margin: .4em 0; }
 figcaption { font-size: 0.9em; color: #444c56; max-width: 960px; }
 figcaption code, p code { font-size: 0.95em; }
 pre { background: #f6f8fa; padding: .7em; overflow-x: auto; }
@@ -66,7 +71,10 @@ void table(std::ostringstream& o, const Table& t) {
       o << "<td";
       if (const char* cls = mark_class(c.mark); *cls) o << " class=\"" << cls << "\"";
       if (!c.note.empty()) o << " title=\"" << html_escape(c.note) << "\"";
-      o << ">" << html_escape(c.text) << "</td>";
+      if (c.link.empty())
+        o << ">" << html_escape(c.text) << "</td>";
+      else
+        o << "><a href=\"#" << html_anchor(c.link) << "\">" << html_escape(c.text) << "</a></td>";
     }
     o << "</tr>\n";
   }
@@ -74,6 +82,8 @@ void table(std::ostringstream& o, const Table& t) {
 }
 
 }  // namespace
+
+std::string html_anchor(const std::string& heading) { return file_stem(heading); }
 
 std::string render_html(const Document& doc, const std::string& dir) {
   std::ostringstream o;
@@ -84,7 +94,7 @@ std::string render_html(const Document& doc, const std::string& dir) {
     switch (b.kind) {
       case Block::Kind::heading: {
         const std::string tag = "h" + std::to_string(b.level);
-        o << "<" << tag << " id=\"" << file_stem(b.text) << "\">" << html_escape(b.text) << "</" << tag
+        o << "<" << tag << " id=\"" << html_anchor(b.text) << "\">" << html_escape(b.text) << "</" << tag
           << ">\n";
         break;
       }
@@ -95,15 +105,22 @@ std::string render_html(const Document& doc, const std::string& dir) {
         for (const std::string& item : b.items) o << "<li>" << html_escape(item) << "</li>\n";
         o << "</ul>\n";
         break;
-      case Block::Kind::table: table(o, b.table); break;
+      case Block::Kind::table:
+        if (b.collapsed) o << "<details>\n<summary>" << html_escape(b.text) << "</summary>\n";
+        table(o, b.table);
+        if (b.collapsed) o << "</details>\n";
+        break;
       case Block::Kind::figure: {
         const Figure& f = b.figure;
-        o << "<figure>\n<img alt=\"" << html_escape(f.title) << "\" src=\"data:image/svg+xml;base64,"
-          << base64(read_file(dir + "/" + f.image)) << "\">\n<figcaption>" << html_escape(f.caption)
-          << " Data:";
+        o << "<figure>\n" << (f.images.size() > 1 ? "<div class=\"panels\">\n" : "");
+        for (const std::string& image : f.images)
+          o << "<img alt=\"" << html_escape(f.title) << "\" src=\"data:image/svg+xml;base64,"
+            << base64(read_file(dir + "/" + image)) << "\">\n";
+        o << (f.images.size() > 1 ? "</div>\n" : "") << "<figcaption>" << html_escape(f.caption) << " Data:";
         for (const std::string& d : f.data) o << " <code>" << html_escape(d) << "</code>";
-        o << "; script: <code>" << html_escape(f.script)
-          << "</code> (beside this report).</figcaption>\n</figure>\n";
+        o << "; " << (f.scripts.size() > 1 ? "scripts" : "script") << ":";
+        for (const std::string& sc : f.scripts) o << " <code>" << html_escape(sc) << "</code>";
+        o << " (beside this report).</figcaption>\n</figure>\n";
         break;
       }
     }

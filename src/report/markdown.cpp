@@ -1,5 +1,6 @@
 // report.md: GitHub-flavoured Markdown, images and data beside it by
 // relative path, so it renders on a code-hosting site.
+#include <cctype>
 #include <sstream>
 
 #include "report/document.hpp"
@@ -29,7 +30,8 @@ std::string md_escape(const std::string& s) {
 }
 
 std::string cell(const Cell& c) {
-  const std::string t = md_escape(c.text);
+  const std::string t =
+      c.link.empty() ? md_escape(c.text) : "[" + md_escape(c.text) + "](#" + markdown_anchor(c.link) + ")";
   switch (c.mark) {
     case Mark::pass: return "✓ " + t;
     case Mark::fail: return "**✗ " + t + "**";
@@ -43,6 +45,20 @@ std::string cell(const Cell& c) {
 }
 
 }  // namespace
+
+std::string markdown_anchor(const std::string& heading) {
+  // GitHub: lower case; letters, digits, '-', '_' and non-ASCII kept;
+  // spaces become '-'; other punctuation dropped.
+  std::string o;
+  for (char c : heading) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x80 || std::isalnum(u) || c == '-' || c == '_')
+      o += static_cast<char>(std::tolower(u));
+    else if (c == ' ')
+      o += '-';
+  }
+  return o;
+}
 
 std::string render_markdown(const Document& doc) {
   std::ostringstream o;
@@ -59,6 +75,8 @@ std::string render_markdown(const Document& doc) {
         break;
       case Block::Kind::table: {
         const Table& t = b.table;
+        // GitHub renders a table inside <details> when blank lines surround it.
+        if (b.collapsed) o << "<details>\n<summary>" << md_escape(b.text) << "</summary>\n\n";
         o << "|";
         for (const std::string& h : t.header) o << " " << md_escape(h) << " |";
         o << "\n|";
@@ -71,13 +89,17 @@ std::string render_markdown(const Document& doc) {
           o << "\n";
         }
         o << "\n";
+        if (b.collapsed) o << "</details>\n\n";
         break;
       }
       case Block::Kind::figure: {
         const Figure& f = b.figure;
-        o << "![" << md_escape(f.title) << "](" << f.image << ")\n\n" << md_escape(f.caption) << " Data:";
+        for (const std::string& image : f.images) o << "![" << md_escape(f.title) << "](" << image << ")\n";
+        o << "\n" << md_escape(f.caption) << " Data:";
         for (const std::string& d : f.data) o << " [" << md_escape(d) << "](" << d << ")";
-        o << "; script: [" << md_escape(f.script) << "](" << f.script << ").\n\n";
+        o << "; " << (f.scripts.size() > 1 ? "scripts" : "script") << ":";
+        for (const std::string& sc : f.scripts) o << " [" << md_escape(sc) << "](" << sc << ")";
+        o << ".\n\n";
         break;
       }
     }

@@ -45,7 +45,8 @@ std::string gnuplot_script(const Plot& p) {
   std::ostringstream s;
   s << "# crossdyn report plot: " << p.title << "\n"
     << "# Run from the report directory: gnuplot " << script_path(p) << "\n"
-    << "set terminal svg size 960,560 dynamic noenhanced font 'sans,12' background '#ffffff'\n"
+    << "set terminal svg size " << p.width << "," << p.height
+    << " dynamic noenhanced font 'sans,12' background '#ffffff'\n"
     << "set encoding utf8\n"
     << "set output " << gnuplot_quote(image_path(p)) << "\n"
     << "set datafile separator ','\n"

@@ -18,7 +18,8 @@ struct Curve {
   int x = 1, y = 2;     // 1-based columns
   bool abs_y = false;   // plot |y| (signed drifts on a log axis)
   bool points = false;  // markers at the samples (sweeps), else a line
-  int color = -1;       // the engine's colour (its index in the results' engines), -1 grey
+  int color = -1;       // the engine's colour (its place in its family), -1 grey
+  std::string engine;   // the run drawn, "" for a reference curve (drawn in every panel)
 };
 
 // y = value, a dashed horizontal line (the reference's own error).
@@ -49,6 +50,10 @@ struct Plot {
         ylabel(std::move(ylabel_)) {}
   std::string name;  // file stem: plots/NAME.gp, plots/NAME.svg
   std::string title, xlabel, ylabel, caption;
+  // Panels of one figure (small multiples, one per engine family) share
+  // `figure` (the spec's name); `panel` names the family, "" for a lone plot.
+  std::string figure, panel;
+  int width = 960, height = 560;  // pixels
   bool logx = false, logy = true;
   double xmin = NAN, xmax = NAN;  // explicit x range, else autoscale
   std::vector<Curve> curves;

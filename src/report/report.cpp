@@ -92,11 +92,10 @@ void write_report(const Json& results, const std::string& dir, const RenderInfo&
   Document doc;
   try {
     Names names;
-    std::vector<std::string> engines;
-    for (const Json& e : results["engines"]) engines.push_back(e["label"].get<std::string>());
+    const EngineGroups groups = engine_groups(results["engines"]);
     for (const Json& sc : results["scenarios"]) {
       const std::string label = scenario_label(results, sc);
-      figures.push_back(scenario_figures(sc, label, file_stem(label), engines, names));
+      figures.push_back(scenario_figures(sc, label, file_stem(label), groups, names));
     }
     fs::create_directories(fs::path(dir));
     remove_old_outputs(dir);

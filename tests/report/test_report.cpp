@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "report/document.hpp"
 #include "report/gnuplot.hpp"
 #include "report/report.hpp"
 #include "support/run_command.hpp"
@@ -121,15 +122,57 @@ TEST(Report, MarkdownReferencesOnlyFilesThatExist) {
   const std::string md = slurp((d / "report.md").string());
   const auto links = markdown_links(md);
   ASSERT_FALSE(links.empty());
+  // In-page links (the overview's cells) go to a heading's GitHub anchor.
+  std::set<std::string> anchors;
+  for (std::size_t at = 0; (at = md.find("\n#", at)) != std::string::npos; ++at) {
+    const std::size_t start = md.find(' ', at), end = md.find('\n', at + 1);
+    anchors.insert(crossdyn::report::markdown_anchor(md.substr(start + 1, end - start - 1)));
+  }
   for (const std::string& l : links) {
     EXPECT_FALSE(is_remote(l)) << l;
     EXPECT_FALSE(l.starts_with("/")) << "absolute path " << l;
-    EXPECT_TRUE(fs::exists(d / l)) << "report.md links to a missing file: " << l;
+    if (l.starts_with("#"))
+      EXPECT_TRUE(anchors.count(l.substr(1))) << "report.md links to a missing heading: " << l;
+    else
+      EXPECT_TRUE(fs::exists(d / l)) << "report.md links to a missing file: " << l;
   }
   // Every plot image is linked from report.md.
   for (const fs::path& svg : files(d / "plots", ".svg"))
     EXPECT_NE(md.find("](plots/" + svg.filename().string() + ")"), std::string::npos) << svg;
   expect_fetches_nothing(md, "report.md");
+}
+
+// The first screen answers: the verdict matrix comes before the setup, one
+// row per engine, each cell linking to its scenario's section; the headline
+// plots follow it; the defaults audit is one table.
+TEST(Report, OverviewComesFirstAndLinksToTheDetails) {
+  REQUIRE_GNUPLOT();
+  const fs::path& d = rendered();
+  const std::string html = slurp((d / "index.html").string());
+  const std::size_t overview = html.find("<h2 id=\"Overview\">"), setup = html.find("<h2 id=\"Setup\">");
+  ASSERT_NE(overview, std::string::npos);
+  ASSERT_NE(setup, std::string::npos);
+  EXPECT_LT(overview, setup);
+  const std::size_t headline = html.find("Headline plots");
+  EXPECT_LT(headline, setup);
+  // Every in-page link has its target.
+  int cells = 0;
+  for (const std::string& l : html_links(html)) {
+    if (!l.starts_with("#")) continue;
+    ++cells;
+    EXPECT_NE(html.find("id=\"" + l.substr(1) + "\""), std::string::npos) << l;
+  }
+  EXPECT_GE(cells, 5 * 6);  // 5 engines x 6 scenarios in the fixture, a few not run
+  // The fixture's MuJoCo gravity reads back in its shortest form, and
+  // joint_damping "0 0 0" against "0" is not marked overridden.
+  const std::string md = slurp((d / "report.md").string());
+  EXPECT_EQ(md.find("9.8100000000000005"), std::string::npos);
+  const std::size_t damping = md.find("| joint_damping |");
+  ASSERT_NE(damping, std::string::npos);
+  const std::string row = md.substr(damping, md.find('\n', damping) - damping);
+  EXPECT_NE(row.find("| 0 0 0 |"), std::string::npos) << row;
+  EXPECT_EQ(row.find("**0 0 0"), std::string::npos) << row;
+  EXPECT_EQ(md.find("#### mujoco:euler"), std::string::npos) << "the audit is one table, not one per engine";
 }
 
 TEST(Report, HtmlIsSelfContained) {
