@@ -479,7 +479,8 @@ void overview(Document& doc, const Json& r, const std::vector<ScenarioFigures>& 
       "Each cell is an engine's worst verdict on that scenario" +
       std::string(several_models(r) ? " and model" : "") +
       ", with its figure: measured / threshold of the check that failed, or of the passing check closest to "
-      "its bound. \"unresolved\": within 3× the reference's own error. \"ran\": no threshold, the run "
+      "its bound. ✓ pass, ✗ fail, ? unresolved (within 3× the reference's own error: it cannot tell the "
+      "engine from exact), – skip. \"ran\": no threshold, the run "
       "completed. Click a cell for the scenario's details; hover it for the metric.");
   doc.table(verdict_matrix(r));
   bool heading = false;

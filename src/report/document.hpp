@@ -24,6 +24,7 @@ struct Cell {
 struct Table {
   std::vector<std::string> header;
   std::vector<std::vector<Cell>> rows;
+  bool compact = false;  // a matrix: small type, no wrapping, verdict symbols (✓ ✗ ?) in HTML too
 };
 
 // A plot: its image and data files, paths relative to the report directory.

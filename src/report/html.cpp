@@ -12,7 +12,7 @@ namespace {
 
 const char* kStyle = R"(
 body { font-family: system-ui, -apple-system, "Segoe UI", Roboto, "DejaVu Sans", sans-serif; margin: 2em auto;
-       max-width: 1200px; padding: 0 1em; color: #1b1f24; line-height: 1.45; }
+       max-width: 1360px; padding: 0 1em; color: #1b1f24; line-height: 1.45; }
 h1 { border-bottom: 2px solid #d0d7de; padding-bottom: .3em; }
 h2 { border-bottom: 1px solid #d0d7de; padding-bottom: .2em; margin-top: 2em; }
 h4 { margin-bottom: .3em; }
@@ -34,6 +34,8 @@ figure img { max-width: 100%; height: auto; border: 1px solid #d0d7de; }
 .panels img { max-width: calc(50% - 8px); }
 td a { color: inherit; text-decoration: none; display: block; }
 td a:hover { text-decoration: underline; }
+table.matrix { font-size: 0.78em; }
+table.matrix td, table.matrix th { white-space: nowrap; padding: 2px 5px; }
 details > summary { cursor: pointer; font-weight: 600; margin: .4em 0; }
 figcaption { font-size: 0.9em; color: #444c56; max-width: 960px; }
 figcaption code, p code { font-size: 0.95em; }
@@ -62,7 +64,7 @@ std::string read_file(const std::string& path) {
 }
 
 void table(std::ostringstream& o, const Table& t) {
-  o << "<div class=\"scroll\"><table>\n<tr>";
+  o << "<div class=\"scroll\"><table" << (t.compact ? " class=\"matrix\"" : "") << ">\n<tr>";
   for (const std::string& h : t.header) o << "<th>" << html_escape(h) << "</th>";
   o << "</tr>\n";
   for (const auto& row : t.rows) {
@@ -71,10 +73,15 @@ void table(std::ostringstream& o, const Table& t) {
       o << "<td";
       if (const char* cls = mark_class(c.mark); *cls) o << " class=\"" << cls << "\"";
       if (!c.note.empty()) o << " title=\"" << html_escape(c.note) << "\"";
+      const std::string symbol = !t.compact                   ? ""
+                                 : c.mark == Mark::pass       ? "✓ "
+                                 : c.mark == Mark::fail       ? "✗ "
+                                 : c.mark == Mark::unresolved ? "? "
+                                                              : "";
       if (c.link.empty())
-        o << ">" << html_escape(c.text) << "</td>";
+        o << ">" << symbol << html_escape(c.text) << "</td>";
       else
-        o << "><a href=\"#" << html_anchor(c.link) << "\">" << html_escape(c.text) << "</a></td>";
+        o << "><a href=\"#" << html_anchor(c.link) << "\">" << symbol << html_escape(c.text) << "</a></td>";
     }
     o << "</tr>\n";
   }

@@ -50,6 +50,7 @@ std::string scenario_heading(const Json& r, const Json& sc) {
 
 Table verdict_matrix(const Json& r) {
   Table t;
+  t.compact = true;
   t.header = {"engine"};
   const bool many = several(r);
   for (const Json& sc : r["scenarios"])
@@ -92,8 +93,6 @@ Table verdict_matrix(const Json& r) {
         note = status + ": " + metric;
       }
       if (!str(*worst, "reason").empty()) note += " — " + str(*worst, "reason");
-      if (status == "fail") text = "fail " + text;
-      if (status == "unresolved") text = "unresolved " + text;
       row.push_back({text, mark_of(status), note, scenario_heading(r, sc)});
     }
     if (any) t.rows.push_back(row);
