@@ -1,17 +1,45 @@
 #include "results/junit.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
 namespace crossdyn::results {
 namespace {
 
+// The shortest decimal that reads back exactly; "-" for null.
 std::string full_number(const Json& v) {
-  if (v.is_null()) return "-";
+  if (!v.is_number()) return "-";
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) return std::isnan(d) ? "nan" : (d > 0 ? "inf" : "-inf");
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, d);
+  return std::string(buf, r.ptr);
+}
+
+// The unit a check's metric is measured in, from its scenario entry's metric_info.
+std::string unit_of(const Json& results, const Json& check) {
+  for (const Json& sc : results["scenarios"]) {
+    if (sc.value("name", "") != check.value("scenario", "") ||
+        sc.value("model", "") != check.value("model", ""))
+      continue;
+    for (const Json& m : sc.value("metric_info", Json::array()))
+      if (m.value("name", "") == check.value("metric", "")) return m.value("unit", "");
+  }
+  return "";
+}
+
+// Wall-clock seconds of every run of `engine` (its jobs, all scenarios and models).
+double wall_seconds_of(const Json& results, const std::string& engine) {
+  double total = 0;
+  for (const Json& sc : results["scenarios"])
+    for (const Json& run : sc.value("runs", Json::array()))
+      if (run.value("engine", "") == engine && run.contains("wall_seconds") &&
+          run["wall_seconds"].is_number())
+        total += run["wall_seconds"].get<double>();
+  return total;
 }
 
 // More than one model: testcases and table rows name theirs.
@@ -63,27 +91,45 @@ void write_junit(const Json& results, std::ostream& out) {
     for (const Json* c : checks)
       failures += (*c)["status"] == "fail",
           skipped += (*c)["status"] == "skip" || (*c)["status"] == "missing";
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.3f", wall_seconds_of(results, engine));
+    // time: the wall-clock seconds of the engine's jobs (a volatile figure).
     out << "  <testsuite name=\"" << xml_escape(engine) << "\" tests=\"" << checks.size() << "\" failures=\""
-        << failures << "\" skipped=\"" << skipped << "\">\n";
+        << failures << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\"" << seconds << "\">\n";
     for (const Json* c : checks) {
       const std::string name = (several ? (*c).value("model", "?") + "/" : std::string()) +
                                (*c)["scenario"].get<std::string>() + "." + (*c)["metric"].get<std::string>();
+      const std::string unit = unit_of(results, *c);
+      const std::string reason = (*c)["reason"].get<std::string>();
+      const bool completed = (*c)["metric"] == "completed";
+      const std::string shown_unit = unit.empty() || unit == "1" ? "" : " " + unit;  // "1": dimensionless
       const std::string detail =
-          "measured " + full_number((*c)["measured"]) + ", threshold " + full_number((*c)["threshold"]) +
-          ((*c)["reason"].get<std::string>().empty() ? "" : ": " + (*c)["reason"].get<std::string>());
-      out << "    <testcase classname=\"crossdyn." << xml_escape(engine) << "\" name=\"" << xml_escape(name)
-          << "\"";
+          (completed
+               ? std::string((*c)["status"] == "fail" ? "the run did not complete" : "the run completed")
+               : "measured " + full_number((*c)["measured"]) + shown_unit + ", threshold " +
+                     full_number((*c)["threshold"]) + shown_unit) +
+          (reason.empty() ? "" : ": " + reason);
       const std::string status = (*c)["status"];
-      if (status == "pass") {
-        out << "/>\n";
-      } else if (status == "fail") {
-        out << ">\n      <failure message=\"" << xml_escape(detail) << "\"/>\n    </testcase>\n";
-      } else if (status == "skip" || status == "missing") {
-        out << ">\n      <skipped message=\"" << xml_escape(detail) << "\"/>\n    </testcase>\n";
-      } else {  // unresolved: passes, with the reason kept
-        out << ">\n      <system-out>" << xml_escape("unresolved: " + detail)
-            << "</system-out>\n    </testcase>\n";
+      out << "    <testcase classname=\"crossdyn." << xml_escape(engine) << "\" name=\"" << xml_escape(name)
+          << "\">\n      <properties>\n";
+      auto property = [&out](const std::string& k, const std::string& v) {
+        out << "        <property name=\"" << k << "\" value=\"" << xml_escape(v) << "\"/>\n";
+      };
+      property("measured", full_number((*c)["measured"]));
+      property("threshold", full_number((*c)["threshold"]));
+      property("unit", unit);
+      property("status", status);
+      if (c->contains("baseline") && (*c)["baseline"].is_object()) {
+        const Json& b = (*c)["baseline"];
+        property("baseline", full_number(b.value("value", Json())));
+        property("baseline_ratio", full_number(b.value("ratio", Json())));
       }
+      out << "      </properties>\n";
+      if (status == "fail")
+        out << "      <failure message=\"" << xml_escape(detail) << "\"/>\n";
+      else if (status == "skip" || status == "missing")
+        out << "      <skipped message=\"" << xml_escape(detail) << "\"/>\n";
+      out << "      <system-out>" << xml_escape(status + ": " + detail) << "</system-out>\n    </testcase>\n";
     }
     out << "  </testsuite>\n";
   }
