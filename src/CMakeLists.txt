@@ -63,6 +63,7 @@ add_library(crossdyn_core STATIC
   harness/metrics.cpp
   harness/jobs.cpp
   harness/run_suite.cpp
+  harness/shard.cpp
   ${CROSSDYN_SCENARIO_SOURCES})
 target_include_directories(crossdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The registry looks for installed plugins at this path relative to bin/.
@@ -101,7 +102,9 @@ add_executable(crossdyn
   cli/commands_info.cpp
   cli/commands_validate.cpp
   cli/commands_conformance.cpp
-  cli/commands_report.cpp)
+  cli/commands_report.cpp
+  cli/commands_merge.cpp
+  cli/commands_model.cpp)
 # `crossdyn conformance` finds the installed models relative to bin/, else the source tree's.
 file(RELATIVE_PATH CROSSDYN_DATA_DIR_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
      ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/crossdyn)

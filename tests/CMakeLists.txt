@@ -71,7 +71,8 @@ add_executable(harness_tests
   harness/test_tip_metric.cpp
   harness/test_several_models.cpp
   harness/test_results_document.cpp
-  harness/test_validate_cli.cpp)
+  harness/test_validate_cli.cpp
+  harness/test_shard.cpp)
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(harness_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}
                                                  CROSSDYN_EXE="$<TARGET_FILE:crossdyn>"
@@ -82,6 +83,14 @@ foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(harness_tests crossdyn-${adapter})
 endforeach()
 gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# docs/scaling.md's examples (examples/scaling/): the Slurm array, the
+# Kubernetes indexed Job and the GitHub Actions matrix, each run here with 4
+# shards and merged, equal to the unsharded run (tests/harness/scaling_examples.sh).
+add_test(NAME Scaling.Examples
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/harness/scaling_examples.sh $<TARGET_FILE:crossdyn> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/scaling-examples)
+set_tests_properties(Scaling.Examples PROPERTIES TIMEOUT 300)
 
 # results_match OLD NEW: two results.json measure the same, volatile fields
 # stripped (tests/harness/results_match.cpp; docs/results-format.md).

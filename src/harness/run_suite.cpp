@@ -47,6 +47,8 @@ Json provenance(const Suite& suite, const RunOptions& o, int jobs) {
           {"command", o.command_line}};
 }
 
+Json shard_json(const Shard& s) { return {{"index", s.index}, {"count", s.count}}; }
+
 Json model_json(const SuiteModel& m) {
   Json links = Json::array();
   for (const Link& l : m.arm.links)
@@ -176,7 +178,20 @@ struct Start {
   std::string run_status;  // what its runs on that model say when not ok
 };
 
+// Does scenario `s` run engine `e` (its `engines:` list, else every engine)?
+bool runs_on(const ScenarioSpec& s, const EngineSpec& e) {
+  return s.engines.empty() || std::find(s.engines.begin(), s.engines.end(), e.label) != s.engines.end();
+}
+
 }  // namespace
+
+std::size_t count_slots(const Suite& suite) {
+  std::size_t n = 0;
+  for (const ScenarioSpec& s : suite.scenarios)
+    for (const EngineSpec& e : suite.engines)
+      if (runs_on(s, e)) n += s.models.size();
+  return n;
+}
 
 bool any_failed(const Json& results) {
   for (const auto& c : results["checks"])
@@ -270,6 +285,35 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
     engines.push_back(j);
   }
 
+  // The engine x scenario x model jobs, in the suite's order; a shard keeps
+  // its block of them (harness/shard.hpp) and computes only the references
+  // those need (a scenario x model pair without jobs: shard 1).
+  struct Slot {
+    const ScenarioSpec* s;
+    const SuiteModel* m;
+    const EngineSpec* e;
+  };
+  std::vector<Slot> slots;
+  std::set<std::pair<const ScenarioSpec*, std::string>> wanted;  // (scenario, model) needing references
+  {
+    std::size_t g = 0;
+    const auto [first, last] = shard_range(options.shard, count_slots(suite));
+    for (const ScenarioSpec& s : suite.scenarios)
+      for (const std::string& model : s.models) {
+        bool any = false;
+        for (const EngineSpec& e : suite.engines) {
+          if (!runs_on(s, e)) continue;
+          any = true;
+          if (g >= first && g < last) {
+            slots.push_back({&s, &suite.model(model), &e});
+            wanted.insert({&s, model});
+          }
+          ++g;
+        }
+        if (!any && options.shard.index == 1) wanted.insert({&s, model});
+      }
+  }
+
   // Phase 1: references, in parallel, each isolated too.
   struct Needed {
     const ScenarioSpec* s;
@@ -281,6 +325,7 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
   for (const ScenarioSpec& s : suite.scenarios)
     for (const std::string& model : s.models)
       for (double dt : s.scenario->reference_dts()) {
+        if (!wanted.count({&s, model})) continue;
         const Needed n{&s, &suite.model(model), dt};
         needed.push_back(n);
         ref_jobs.push_back(
@@ -308,29 +353,20 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
     return it == refs.end() ? kNoReferences : it->second;
   };
 
-  // Phase 2: every engine x scenario x model.
-  struct Slot {
-    const ScenarioSpec* s;
-    const SuiteModel* m;
-    const EngineSpec* e;
-  };
-  std::vector<Slot> slots;
+  // Phase 2: every engine x scenario x model job (of this shard).
   std::vector<Job> run_jobs;
   const EngineFactory factory = registry_engines();
-  for (const ScenarioSpec& s : suite.scenarios)
-    for (const std::string& model : s.models)
-      for (const EngineSpec& e : suite.engines) {
-        if (!s.engines.empty() && std::find(s.engines.begin(), s.engines.end(), e.label) == s.engines.end())
-          continue;
-        const SuiteModel& m = suite.model(model);
-        slots.push_back({&s, &m, &e});
-        if (starts.at({e.label, model}).status != "ok" || no_reference.count({s.name, model})) continue;
-        const ReferenceSet& r = references_of(s.name, model);
-        run_jobs.push_back(
-            {e.label + " " + s.name + (several_models ? " on " + model : ""), [&s, &m, &e, &r, &factory] {
-               return s.scenario->run(RunContext{m, e, r, factory}).dump();
-             }});
-      }
+  for (const Slot& slot : slots) {
+    const ScenarioSpec& s = *slot.s;
+    const SuiteModel& m = *slot.m;
+    const EngineSpec& e = *slot.e;
+    if (starts.at({e.label, m.name}).status != "ok" || no_reference.count({s.name, m.name})) continue;
+    const ReferenceSet& r = references_of(s.name, m.name);
+    run_jobs.push_back(
+        {e.label + " " + s.name + (several_models ? " on " + m.name : ""), [&s, &m, &e, &r, &factory] {
+           return s.scenario->run(RunContext{m, e, r, factory}).dump();
+         }});
+  }
   const std::vector<JobOutcome> outcomes = run_isolated(run_jobs, jobs, suite.timeout, progress("runs"));
 
   Json scenarios = Json::array(), checks = Json::array();
@@ -392,9 +428,11 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
     summary[c["status"].get<std::string>()] = summary[c["status"].get<std::string>()].get<int>() + 1;
   Json models = Json::array();
   for (const SuiteModel& m : suite.models) models.push_back(model_json(m));
+  Json prov = provenance(suite, options, jobs);
+  if (!options.shard.whole()) prov["shard"] = shard_json(options.shard);
   return {{"format", results::kResultsFormat},
           {"suite", {{"name", suite.name}, {"file", suite.path}, {"sha1", suite.fingerprint}}},
-          {"provenance", provenance(suite, options, jobs)},
+          {"provenance", prov},
           {"models", models},
           {"engines", engines},
           {"scenarios", scenarios},

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "harness/shard.hpp"
 #include "harness/suite.hpp"
 
 namespace crossdyn::harness {
@@ -15,9 +16,13 @@ struct RunOptions {
   bool progress = false;       // a progress line on stderr
   bool allow_missing = false;  // engines this crossdyn lacks are reported, not failed
   std::string command_line;    // for the provenance block
+  Shard shard;                 // the slice of the engine x scenario x model jobs to run (docs/scaling.md)
 };
 
 Json run_suite(const Suite& suite, const RunOptions& options);
+
+// How many engine x scenario x model jobs the suite has (what --shard splits).
+std::size_t count_slots(const Suite& suite);
 
 // Check statuses (docs/metrics.md, "Checks"): pass; fail; skip (only what
 // the engine itself declares it does not offer: a capability, or a whole
