@@ -1,5 +1,6 @@
 #include "results/document.hpp"
 
+#include <regex>
 #include <string>
 
 namespace crossdyn::results {
@@ -37,6 +38,12 @@ Json strip_volatile(Json results) {
         for (Json& run : sc["runs"]) erase_path(run, path.get<std::string>());
     }
   return results;
+}
+
+std::string strip_volatile_junit(const std::string& junit_xml) {
+  // write_junit emits time only as an attribute, ` time="seconds"`.
+  static const std::regex time_attribute(R"( time="[^"]*")");
+  return std::regex_replace(junit_xml, time_attribute, "");
 }
 
 }  // namespace crossdyn::results

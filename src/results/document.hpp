@@ -4,6 +4,8 @@
 // comparison of two runs use strip_volatile, so the list lives here only.
 #pragma once
 
+#include <string>
+
 #include "results/engine_json.hpp"
 
 namespace crossdyn::results {
@@ -24,5 +26,10 @@ const std::vector<std::string>& volatile_provenance_fields();
 // nothing volatile. Everything left must be equal, byte for byte, between
 // two runs of the same suite, seeds, models and build.
 Json strip_volatile(Json results);
+
+// A JUnit document (write_junit) without its volatile attributes: the wall
+// time `time="..."` of each testsuite and testcase. Everything else must be
+// equal, byte for byte, between two runs, as for strip_volatile.
+std::string strip_volatile_junit(const std::string& junit_xml);
 
 }  // namespace crossdyn::results

@@ -144,8 +144,10 @@ TEST(SeveralModels, ReportHasASectionPerModel) {
   EXPECT_THAT(s2, HasSubstr("### free_swing on arm2 (free_swing)"));
   EXPECT_THAT(s2, HasSubstr("### spin_arm2 on arm2 (zero_gravity_spin)"));
   EXPECT_EQ(s3.find("spin_arm2"), std::string::npos);
-  EXPECT_THAT(s2, HasSubstr("](plots/free_swing_on_arm2__error.svg)"));
-  EXPECT_THAT(s3, HasSubstr("](plots/free_swing_on_arm3__error.svg)"));
+  // Each model's trajectory-error plot is drawn, in the overview at the top
+  // (the headline plots) or in the model's own section.
+  EXPECT_THAT(md, HasSubstr("](plots/free_swing_on_arm2__error.svg)"));
+  EXPECT_THAT(md, HasSubstr("](plots/free_swing_on_arm3__error.svg)"));
   EXPECT_TRUE(fs::exists(dir / "plots" / "spin_arm2_on_arm2__momentum_drift.svg"));
   fs::remove_all(dir);
 }

@@ -155,8 +155,9 @@ TEST(ShardEndToEnd, FourShardsMergeToTheUnshardedRun) {
   const Json b = Json::parse(slurp((s.dir / "whole/results.json").string()));
   EXPECT_EQ(results::strip_volatile(a).dump(1), results::strip_volatile(b).dump(1));
   EXPECT_EQ(a["provenance"]["shard"], Json({{"merged", 4}}));
-  // JUnit has no volatile field: equal as it is. So is validate's table.
-  EXPECT_EQ(slurp((s.dir / "merged.xml").string()), slurp((s.dir / "whole.xml").string()));
+  // JUnit equal apart from its wall times. So is validate's table.
+  EXPECT_EQ(results::strip_volatile_junit(slurp((s.dir / "merged.xml").string())),
+            results::strip_volatile_junit(slurp((s.dir / "whole.xml").string())));
   EXPECT_EQ(s.merge.out, s.whole.out);
 }
 
