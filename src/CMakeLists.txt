@@ -36,9 +36,14 @@ add_library(crossdyn_analytic STATIC
   analytic/newton_euler.cpp
   analytic/fast_dynamics.cpp
   analytic/closed_form.cpp
-  analytic/integrators.cpp)
+  analytic/integrators.cpp
+  analytic/reference_integrator.cpp)
 target_include_directories(crossdyn_analytic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crossdyn_analytic PUBLIC crossdyn_interface PRIVATE Boost::headers crossdyn_warnings)
+# quadmath and gnu++20: the Quad scalar (analytic/quad.hpp, GCC's
+# __float128, which libstdc++ counts as a floating-point type only with GNU
+# extensions on). Only this library and the tests that use Quad include it.
+target_link_libraries(crossdyn_analytic PUBLIC crossdyn_interface quadmath PRIVATE Boost::headers crossdyn_warnings)
+set_target_properties(crossdyn_analytic PROPERTIES CXX_EXTENSIONS ON)
 
 # Scenario types, one file each (src/harness/scenarios/, registered in its
 # registry.cpp): a new type's file is picked up without editing this list.

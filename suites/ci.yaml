@@ -19,6 +19,12 @@
 name: ci
 models: [../models/arm3.yaml, ../models/arm3d.yaml]
 timeout: 120          # s per engine x scenario job; the slowest takes ~2 s
+# The references: RKF78 on the fast dynamics in long double at 1e-18 per
+# step, checked against quad at 1e-20 (docs/metrics.md, "The reference").
+# Own error measured <= 8.9e-16 rad on every scenario of both arms (goal
+# 1e-15; long double is the cheapest precision that reaches it: double at
+# 1e-13 leaves 1e-12 over the free swing). quad references: suites/full.yaml.
+reference: {precision: long double, tolerance: 1.0e-18}
 engines:
   - analytic:rnea     # independent Newton-Euler formulation of the reference
   - analytic:euler    # the analytic model stepped with the engines' schemes
@@ -81,29 +87,33 @@ scenarios:
     duration: 2.0
     sample_interval: 0.01
     thresholds:
-      # RK4: measured 1.25e-12 rad, at the reference's own error (1.1e-12,
-      # round-off amplified by the chaotic arm): bound 1e-10 (issue bar).
+      # Measured against the long-double reference (own error 2.2e-16 rad,
+      # arm3d 5.6e-17), 2026-12-14: RK4 9.87e-13 (analytic), 1.05e-12
+      # (mujoco, bullet), the three agreeing to 2-3 digits: RK4's truncation
+      # at dt 1e-4, bound 3e-12 (2.9x). analytic:rnea (RKF78 in double)
+      # 2.16e-13: round-off, 2e-11 (~100x). arm3d: all RK4-class <= 4.8e-14
+      # (rnea), inside these bounds.
       # Euler variants: first-order truncation, measured 4.5e-3 (euler, DART
       # the same to all printed digits) and 5.0e-3 (implicit): bound 1e-2.
       # Maximal coordinates (ODE, Bullet rigid), measured 7.7e-4: bound 2e-3.
       trajectory_max_error:
         default: 1.0e-2
-        analytic:rk4: 1.0e-10
-        mujoco:rk4: 1.0e-10
-        bullet:rk4: 1.0e-10
-        analytic:rnea: 1.0e-10
+        analytic:rk4: 3.0e-12
+        mujoco:rk4: 3.0e-12
+        bullet:rk4: 3.0e-12
+        analytic:rnea: 2.0e-11
         ode: 2.0e-3
         bullet-rigid: 2.0e-3
         # Simbody, measured: euler 4.54e-3 (as mujoco:euler), verlet 1.13e-6
-        # (2nd-order truncation: 3x); rkm 4.0e-13 (rkf-adaptive 3.1e-13 when listed) (at
-        # the reference's own error: 1e-10 as RK4); rkm-adaptive 8.5e-14,
-        # below the reference's own error (round-off: ~100x).
-        simbody: 1.0e-10
+        # (2nd-order truncation: 3x); rkm 1.90e-13 (Merson's truncation at
+        # dt 1e-4: 6e-13, 3.2x); rkm-adaptive 1.75e-13 (its accuracy 1e-14
+        # per step, error-controlled truncation: 5e-13, 2.9x). arm3d: both
+        # 1.11e-14.
+        simbody: 6.0e-13
         simbody:euler: 1.0e-2
         simbody:verlet: 3.0e-6
-        simbody:rkm-adaptive: 1.0e-11
-        # arm3d (RK4-class engines 5.0e-14, at the reference's own 7.5e-14:
-        # the bounds above). Euler variants (DART, Simbody's too) 2.07e-4,
+        simbody:rkm-adaptive: 5.0e-13
+        # arm3d (RK4-class engines <= 4.8e-14, measured: the bounds above). Euler variants (DART, Simbody's too) 2.07e-4,
         # float32 2.09e-4: 5e-4. Bullet rigid 2.06e-4: 5e-4. ODE 6.37e-3, all
         # of it the roll joint of the thin last link (its tip error is
         # Euler's, 2.9e-4): ODE's implicit gyroscopic torque, first order
@@ -154,27 +164,30 @@ scenarios:
     torque_amplitude: {arm3: [20.0, 8.0, 3.0], arm3d: [20.0, 8.0, 0.005]}
     torque_frequency: [0.7, 1.3, 2.1]    # Hz
     thresholds:
-      # RK4 measured 3.9e-12 rad (reference's own error 7.9e-14): 1e-10.
+      # Against the long-double reference (own error 8.9e-16 rad, arm3d
+      # 4.4e-16): RK4 3.89e-12 (analytic), 3.88e-12 (mujoco, bullet): RK4's
+      # truncation, 1e-11 (2.6x). analytic:rnea 2.09e-14 (arm3d 3.8e-14):
+      # round-off, 3e-12 (~100x of the larger).
       # Euler variants (DART too) 6.3e-3, implicit 3.1e-3: 1.5e-2. Maximal
       # 2.6e-3: 6e-3.
       trajectory_max_error:
         default: 1.5e-2
-        analytic:rk4: 1.0e-10
-        mujoco:rk4: 1.0e-10
-        bullet:rk4: 1.0e-10
-        analytic:rnea: 1.0e-10
+        analytic:rk4: 1.0e-11
+        mujoco:rk4: 1.0e-11
+        bullet:rk4: 1.0e-11
+        analytic:rnea: 3.0e-12
         ode: 6.0e-3
         bullet-rigid: 6.0e-3
         # Simbody: euler 6.34e-3 (1.5e-2 as the Euler variants); verlet
-        # 4.56e-6 (truncation, ~2.6x); rkm 2.6e-12 (rkf-adaptive 2.2e-13)
-        # (1e-10 as RK4); rkm-adaptive 2.0e-14, below the reference's own
-        # error 7.9e-14 (round-off: 100x).
-        simbody: 1.0e-10
+        # 4.56e-6 (truncation, ~2.6x); rkm 2.58e-12 (Merson's truncation:
+        # 7e-12, 2.7x); rkm-adaptive 1.51e-14 (arm3d 1.73e-14): 2e-12
+        # (round-off: ~100x).
+        simbody: 7.0e-12
         simbody:euler: 1.5e-2
         simbody:verlet: 1.2e-5
         simbody:rkm-adaptive: 2.0e-12
-        # arm3d (its torques above): RK4-class <= 7.1e-14, reference's own
-        # 5.3e-14 (bounds above). Euler variants 6.58e-4, implicit 9.34e-4:
+        # arm3d (its torques above): RK4-class <= 5.8e-14 (mujoco:rk4),
+        # inside the bounds above. Euler variants 6.58e-4, implicit 9.34e-4:
         # 2e-3. Bullet rigid 2.84e-4: 7e-4. ODE 3.35e-2, the roll joint again
         # (tip 4.3e-4, as Bullet rigid's): 7e-2. Verlet 7.5e-8: 2e-7.
         arm3d/default: 2.0e-3

@@ -9,6 +9,11 @@ name: full
 model: ../models/arm3.yaml
 timeout: 600
 jobs: 1
+# The references in quad (IEEE binary128) at 1e-20 per step, checked against
+# quad at 1e-22: ~12x the CPU of ci.yaml's long double (bench_analytic,
+# BM_Reference; docs/performance.md), for an own error set by the doubles
+# the trajectory is stored in (docs/metrics.md, "The reference").
+reference: {precision: quad, tolerance: 1.0e-20}
 engines:
   - analytic:rnea
   - analytic:euler
@@ -45,13 +50,14 @@ scenarios:
     dt: 1.0e-4
     duration: 2.0
     thresholds:
-      # As suites/ci.yaml (same scenario). float32 RK4: not bounded here.
+      # As suites/ci.yaml (same scenario; RK4 measured 1.05e-12, truncation:
+      # 3e-12; rnea 2.16e-13, round-off: 2e-11). float32 RK4: not bounded here.
       trajectory_max_error:
         default: 1.0e-2
-        analytic:rk4: 1.0e-10
-        mujoco:rk4: 1.0e-10
-        bullet:rk4: 1.0e-10
-        analytic:rnea: 1.0e-10
+        analytic:rk4: 3.0e-12
+        mujoco:rk4: 3.0e-12
+        bullet:rk4: 3.0e-12
+        analytic:rnea: 2.0e-11
         ode: 2.0e-3
         bullet-rigid: 2.0e-3
 

@@ -36,6 +36,18 @@ foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
 endforeach()
 gtest_discover_tests(foundation_tests DISCOVERY_TIMEOUT 30)
 
+# The reference's precision: quad against the sympy data, the ladder, a
+# loosened reference. gnu++20 for the Quad scalar (src/CMakeLists.txt,
+# crossdyn_analytic).
+add_executable(precision_tests
+  analytic/test_sympy_quad.cpp
+  analytic/test_reference_precision.cpp)
+target_compile_definitions(precision_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE})
+target_link_libraries(precision_tests PRIVATE crossdyn_core GTest::gtest_main crossdyn_warnings)
+set_target_properties(precision_tests PROPERTIES CXX_EXTENSIONS ON)
+add_dependencies(precision_tests crossdyn-analytic)  # analytic:rk4 is a plugin
+gtest_discover_tests(precision_tests DISCOVERY_TIMEOUT 30)
+
 # The conformance suite: one test per engine variant x model x check, over
 # every plugin this build produced (tests/conformance/tolerances.hpp).
 add_executable(conformance_tests

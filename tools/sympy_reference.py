@@ -4,7 +4,10 @@
 Derives the Euler-Lagrange equations of an N-link planar cuboid arm with
 sympy, from nothing but the contract's definitions (centre-of-mass positions,
 T = sum 1/2 m |v_c|^2 + 1/2 Izz phi_dot^2, U = -sum m g.p_c, D qd damping),
-and evaluates tau at seeded random arms and states with 30-digit arithmetic.
+and evaluates tau at seeded random arms and states to 30 significant digits,
+from the exact binary values of the doubles the C++ reads (sympy.Rational of
+each float, not its decimal text), so the quad model can be held to them
+(tests/analytic/test_sympy_quad.cpp).
 
 Writes tests/data/sympy_reference.csv, read by tests/analytic/test_sympy_reference.cpp.
 Regenerate with:  /usr/bin/python3 tools/sympy_reference.py > tests/data/sympy_reference.csv
@@ -80,10 +83,14 @@ def main():
             q = [rng.uniform(-3.1, 3.1) for _ in range(n)]
             qd = [rng.uniform(-4, 4) for _ in range(n)]
             qdd = [rng.uniform(-10, 10) for _ in range(n)]
-            # Inputs are written with 17 digits and read back from that text,
-            # so C++ and sympy start from exactly the same doubles.
+            # Inputs are written as repr (the shortest text that reads back
+            # as the same double, so C++'s stod gets exactly these binary
+            # values) and substituted as the exact rationals of those binary
+            # values, not of their decimal text (which differs by ~1e-17):
+            # the 30 digits of tau are those of the model at the doubles
+            # the C++ reads, so a quad model can be held to them.
             values = [float(repr(x)) for x in length + width + mass + damping + g + q + qd + qdd]
-            env = dict(zip(symbols, [sp.Float(repr(v), 30) for v in values]))
+            env = dict(zip(symbols, [sp.Rational(v) for v in values]))
             tau = [sp.N(expr.subs(env), 30) for expr in taus]
             links = []
             for i in range(n):

@@ -103,6 +103,7 @@ class FastDynamicsT {
 };
 
 extern template class FastDynamicsT<double>;
+extern template class FastDynamicsT<long double>;  // and Quad (quad.hpp), instantiated in the .cpp
 
 using FastDynamics = FastDynamicsT<double>;
 

@@ -1,51 +1,36 @@
+// The scalar types the integrators are built for, and the double functions
+// the engines and tests call.
 #include "analytic/integrators.hpp"
 
-#include <algorithm>
-#include <boost/numeric/odeint.hpp>
-#include <vector>
+#include "analytic/quad.hpp"
+// quad.hpp first: odeint's value-type trait for Quad.
+#include "analytic/integrators_impl.hpp"
 
 namespace crossdyn::analytic {
 
+#define CROSSDYN_INTEGRATORS(T)                                                                           \
+  template void semi_implicit_euler<T>(const AccelerationT<T>&, VectorX<T>&, VectorX<T>&, const T&);      \
+  template void rk4<T>(const AccelerationT<T>&, VectorX<T>&, VectorX<T>&, const T&);                      \
+  template long rkf78<T>(const AccelerationT<T>&, VectorX<T>&, VectorX<T>&, const T&, const T&, const T&, \
+                         const T&);                                                                       \
+  template class Rkf78Sequence<T>;
+
+CROSSDYN_INTEGRATORS(double)
+CROSSDYN_INTEGRATORS(long double)
+CROSSDYN_INTEGRATORS(Quad)
+#undef CROSSDYN_INTEGRATORS
+
 void semi_implicit_euler_step(const Acceleration& f, Eigen::VectorXd& q, Eigen::VectorXd& qd, double h) {
-  qd += h * f(q, qd);
-  q += h * qd;
+  semi_implicit_euler<double>(f, q, qd, h);
 }
 
 void rk4_step(const Acceleration& f, Eigen::VectorXd& q, Eigen::VectorXd& qd, double h) {
-  // Stages on x = (q, qd), x' = (qd, f(q, qd)).
-  const Eigen::VectorXd k1q = qd, k1v = f(q, qd);
-  const Eigen::VectorXd q2 = q + 0.5 * h * k1q, v2 = qd + 0.5 * h * k1v;
-  const Eigen::VectorXd k2q = v2, k2v = f(q2, v2);
-  const Eigen::VectorXd q3 = q + 0.5 * h * k2q, v3 = qd + 0.5 * h * k2v;
-  const Eigen::VectorXd k3q = v3, k3v = f(q3, v3);
-  const Eigen::VectorXd q4 = q + h * k3q, v4 = qd + h * k3v;
-  const Eigen::VectorXd k4q = v4, k4v = f(q4, v4);
-  q += h / 6.0 * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
-  qd += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+  rk4<double>(f, q, qd, h);
 }
 
 long adaptive_rkf78(const Acceleration& f, Eigen::VectorXd& q, Eigen::VectorXd& qd, double h, double abs_tol,
                     double rel_tol, double max_step) {
-  namespace odeint = boost::numeric::odeint;
-  using State = std::vector<double>;
-  const Eigen::Index n = q.size();
-  State x(2 * n);
-  Eigen::Map<Eigen::VectorXd>(x.data(), n) = q;
-  Eigen::Map<Eigen::VectorXd>(x.data() + n, n) = qd;
-  long evaluations = 0;
-  auto rhs = [&](const State& s, State& ds, double /*t*/) {
-    ++evaluations;
-    const Eigen::Map<const Eigen::VectorXd> sq(s.data(), n), sv(s.data() + n, n);
-    Eigen::Map<Eigen::VectorXd>(ds.data(), n) = sv;
-    Eigen::Map<Eigen::VectorXd>(ds.data() + n, n) = f(sq, sv);
-  };
-  const double first = max_step > 0.0 ? std::min(h, max_step) : h;
-  auto stepper = odeint::make_controlled(abs_tol, rel_tol, max_step > 0.0 ? max_step : h,
-                                         odeint::runge_kutta_fehlberg78<State>());
-  odeint::integrate_adaptive(stepper, rhs, x, 0.0, h, first);
-  q = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
-  qd = Eigen::Map<const Eigen::VectorXd>(x.data() + n, n);
-  return evaluations;
+  return rkf78<double>(f, q, qd, h, abs_tol, rel_tol, max_step);
 }
 
 }  // namespace crossdyn::analytic

@@ -115,6 +115,7 @@ class LagrangianT {
 };
 
 extern template class LagrangianT<double>;
+extern template class LagrangianT<long double>;  // and Quad (quad.hpp), instantiated in the .cpp
 
 // The double model the harness, the adapters and the tests use.
 using Lagrangian = LagrangianT<double>;

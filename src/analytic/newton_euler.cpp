@@ -2,10 +2,13 @@
 #include "analytic/newton_euler.hpp"
 
 #include "analytic/newton_euler_impl.hpp"
+#include "analytic/quad.hpp"
 
 namespace crossdyn::analytic {
 
 template class NewtonEulerT<double>;
+template class NewtonEulerT<long double>;
+template class NewtonEulerT<Quad>;  // the reference and the precision ladder
 
 Eigen::VectorXd newton_euler_inverse(const Arm& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                      const Eigen::VectorXd& qdd) {

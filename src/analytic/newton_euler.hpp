@@ -63,6 +63,7 @@ class NewtonEulerT {
 };
 
 extern template class NewtonEulerT<double>;
+extern template class NewtonEulerT<long double>;  // and Quad (quad.hpp), instantiated in the .cpp
 
 // The double API the harness and adapters use.
 

@@ -284,8 +284,9 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
         const Needed n{&s, &suite.model(model), dt};
         needed.push_back(n);
         ref_jobs.push_back(
-            {s.name + (several_models ? " on " + model : ""), [n] {
-               return to_json(compute_reference(n.s->scenario->reference_trajectory(*n.m, n.dt))).dump();
+            {s.name + (several_models ? " on " + model : ""), [n, settings = suite.reference] {
+               return to_json(compute_reference(n.s->scenario->reference_trajectory(*n.m, n.dt), settings))
+                   .dump();
              }});
       }
   const std::vector<JobOutcome> ref_out = run_isolated(ref_jobs, jobs, suite.timeout, progress("references"));
@@ -353,8 +354,10 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
       Json references = Json::array();
       for (const auto& [dt, r] : references_of(s.name, model).by_dt)
         references.push_back({{"dt", dt},
-                              {"engine", "analytic:lagrange"},
+                              {"engine", reference_engine_name(r)},
+                              {"precision", r.precision},
                               {"tolerance", r.tolerance},
+                              {"check_precision", r.check_precision},
                               {"self_error", r.self_error},
                               {"self_tip_error", r.self_tip_error},
                               {"t", r.trajectory.t}});

@@ -220,7 +220,7 @@ Suite load_suite(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  r.keys(root, "", {"name", "model", "models", "engines", "scenarios", "timeout", "jobs"});
+  r.keys(root, "", {"name", "model", "models", "engines", "scenarios", "timeout", "jobs", "reference"});
 
   Suite suite;
   suite.path = path;
@@ -229,6 +229,7 @@ Suite load_suite(const std::string& path) {
   suite.models = read_models(r, root, path);
   if (root["timeout"]) suite.timeout = r.positive(root["timeout"], "timeout");
   if (root["jobs"]) suite.jobs = static_cast<int>(r.number(root["jobs"], "jobs"));
+  if (root["reference"]) suite.reference = read_reference_settings(r, root["reference"]);
 
   // engines: a list of ids, or of {id, options, label, optional}
   const YAML::Node engines = root["engines"];

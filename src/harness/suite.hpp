@@ -38,8 +38,9 @@ struct Suite {
   std::vector<SuiteModel> models;
   std::vector<EngineSpec> engines;
   std::vector<ScenarioSpec> scenarios;
-  double timeout = 300.0;  // [s] per job
-  int jobs = 0;            // parallel jobs; 0: one per core
+  double timeout = 300.0;       // [s] per job
+  int jobs = 0;                 // parallel jobs; 0: one per core
+  ReferenceSettings reference;  // precision and tolerance of every reference (key `reference`)
 
   const SuiteModel& model(const std::string& model_name) const;
 };

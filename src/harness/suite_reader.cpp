@@ -1,6 +1,7 @@
 #include "harness/suite_reader.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -52,6 +53,28 @@ std::vector<double> Reader::numbers(const YAML::Node& n, const std::string& fiel
   std::vector<double> v;
   for (std::size_t i = 0; i < n.size(); ++i) v.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
   return v;
+}
+
+ReferenceSettings read_reference_settings(const Reader& r, const YAML::Node& n) {
+  r.keys(n, "reference", {"precision", "tolerance"});
+  ReferenceSettings s;
+  if (const YAML::Node p = n["precision"]) {
+    const std::string name = r.text(p, "reference.precision");
+    const auto parsed = analytic::parse_precision(name);
+    if (!parsed)
+      r.fail(p, "reference.precision", "'" + name + "' is not a precision (use double, long double or quad)");
+    s.precision = *parsed;
+  }
+  const YAML::Node t = n["tolerance"];
+  if (t) s.tolerance = r.positive(t, "reference.tolerance");
+  const double floor = 16 * analytic::unit_roundoff(s.precision);
+  if (s.tolerance < floor) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.3g is below what %s can meet (at least 16 unit roundoffs, %.3g)",
+                  s.tolerance, analytic::to_string(s.precision).c_str(), floor);
+    r.fail(t ? t : n, "reference.tolerance", buf);
+  }
+  return s;
 }
 
 std::string Reader::text(const YAML::Node& n, const std::string& field) const {

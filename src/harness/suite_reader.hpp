@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "crossdyn/arm.hpp"
+#include "harness/references.hpp"
 
 namespace crossdyn::harness {
 
@@ -36,6 +37,12 @@ struct Reader {
   std::vector<double> numbers(const YAML::Node& n, const std::string& field) const;
   std::string text(const YAML::Node& n, const std::string& field) const;
 };
+
+// The suite key `reference: {precision: double | long double | quad,
+// tolerance: T}`; either may be left out (ReferenceSettings' defaults). A
+// tolerance below 16 unit roundoffs of its precision cannot be met and is
+// refused, naming the line.
+ReferenceSettings read_reference_settings(const Reader& r, const YAML::Node& n);
 
 // One joint vector per model [unit of the key]: from a plain list, which must
 // fit every model, or from a mapping keyed by model name.
