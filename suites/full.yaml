@@ -10,7 +10,7 @@ model: ../models/arm3.yaml
 timeout: 600
 jobs: 1
 # The references in quad (IEEE binary128) at 1e-20 per step, checked against
-# quad at 1e-22: ~12x the CPU of ci.yaml's long double (bench_analytic,
+# quad at 1e-22: 10-18x the CPU of ci.yaml's long double (bench_analytic,
 # BM_Reference; docs/performance.md), for an own error set by the doubles
 # the trajectory is stored in (docs/metrics.md, "The reference").
 reference: {precision: quad, tolerance: 1.0e-20}
