@@ -48,8 +48,8 @@ TEST_F(Validate, CiSuitePassesAndWritesJunit) {
     EXPECT_GE(count(xml, "classname=\"crossdyn." + e["label"].get<std::string>() + "\""), 5) << e["label"];
   }
   // "unresolved" is used exactly where the engine's error is within 3x the
-  // reference's own (the RK4 engines over the chaotic 2 s swing), never as
-  // a silent pass.
+  // reference's own, never as a silent pass; with ci.yaml's long-double
+  // reference (own error <= 8.9e-16 rad) no check is (issue 13).
   int unresolved = 0;
   for (const auto& c : results["checks"]) {
     if (c["status"] != "unresolved") continue;
@@ -60,8 +60,7 @@ TEST_F(Validate, CiSuitePassesAndWritesJunit) {
           EXPECT_LT(c["measured"].get<double>(), 3.0 * run["metrics"]["reference_error"].get<double>());
         }
   }
-  EXPECT_GE(unresolved, 3)
-      << "mujoco:rk4, bullet:rk4 and analytic:rk4 free swings are at the reference's own error";
+  EXPECT_EQ(unresolved, 0) << "the RK4 engines' 1e-12 rad must be resolved by the reference";
   // Convergence orders measured: ~1 for Euler variants and ODE, ~4 for RK4
   // and Simbody's RK-Merson, ~2 for Verlet. The order each engine declares
   // is in the results; check it against the stepper's name too, so an
