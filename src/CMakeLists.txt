@@ -48,6 +48,7 @@ file(GLOB CROSSDYN_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(crossdyn_core STATIC
   io/csv.cpp
   io/files.cpp
+  io/interrupt.cpp
   engine/registry.cpp
   results/engine_json.cpp
   results/document.cpp
@@ -63,6 +64,7 @@ add_library(crossdyn_core STATIC
   harness/metrics.cpp
   harness/jobs.cpp
   harness/run_suite.cpp
+  harness/limits.cpp
   ${CROSSDYN_SCENARIO_SOURCES})
 target_include_directories(crossdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The registry looks for installed plugins at this path relative to bin/.

@@ -11,6 +11,7 @@
 #include <exception>
 
 #include "crossdyn/engine.hpp"
+#include "io/interrupt.hpp"
 
 namespace crossdyn::harness {
 namespace {
@@ -40,6 +41,14 @@ struct Running {
 };
 
 [[noreturn]] void child_main(const Job& job, int fd) {
+  // SIGINT/SIGTERM kill a job outright; the parent's handler cleans up.
+  io::reset_interrupt_in_child();
+  const sigset_t none = [] {
+    sigset_t s;
+    sigemptyset(&s);
+    return s;
+  }();
+  ::pthread_sigmask(SIG_SETMASK, &none, nullptr);
   // Engines may print to stdout; the parent's stdout is for results.
   ::dup2(STDERR_FILENO, STDOUT_FILENO);
   std::string message;
@@ -104,16 +113,24 @@ std::vector<JobOutcome> run_isolated(const std::vector<Job>& jobs, int parallel,
   std::vector<Running> running;
   std::size_t next = 0, done = 0;
   if (parallel < 1) parallel = 1;
+  // SIGINT/SIGTERM kill the running children and end crossdyn (io/interrupt.hpp).
+  io::install_interrupt_handler();
   std::fflush(nullptr);  // a child must not inherit unflushed parent output
   while (done < jobs.size()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
       int fds[2];
       if (::pipe(fds) != 0) throw std::runtime_error("pipe() failed");
-      const pid_t pid = ::fork();
-      if (pid < 0) throw std::runtime_error("fork() failed");
-      if (pid == 0) {
-        ::close(fds[0]);
-        child_main(jobs[next], fds[1]);
+      pid_t pid = 0;
+      {
+        // Signals wait until the child is registered: none is left running.
+        io::InterruptGuard guard;
+        pid = ::fork();
+        if (pid < 0) throw std::runtime_error("fork() failed");
+        if (pid == 0) {
+          ::close(fds[0]);
+          child_main(jobs[next], fds[1]);
+        }
+        io::register_child(pid);
       }
       ::close(fds[1]);
       running.push_back({next, pid, fds[0], Clock::now(), {}});
@@ -143,6 +160,7 @@ std::vector<JobOutcome> run_isolated(const std::vector<Job>& jobs, int parallel,
       }
       if (closed) {
         ::close(r.fd);
+        io::unregister_child(r.pid);
         finish(r, outcomes[r.index]);
         running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
         polls.erase(polls.begin() + static_cast<std::ptrdiff_t>(i));

@@ -10,22 +10,33 @@ std::vector<double> angle_errors(const Trajectory& run, const Trajectory& ref) {
   std::vector<double> e(run.t.size());
   for (std::size_t k = 0; k < e.size(); ++k) {
     double m = 0.0;
-    for (Eigen::Index i = 0; i < run.q[k].size(); ++i)
-      m = std::max(m, std::abs(std::remainder(run.q[k][i] - ref.q[k][i], 2 * M_PI)));
+    for (Eigen::Index i = 0; i < run.q[k].size() && !std::isnan(m); ++i) {
+      const double d = std::abs(std::remainder(run.q[k][i] - ref.q[k][i], 2 * M_PI));
+      m = std::isnan(d) ? d : std::max(m, d);  // a NaN angle is a NaN error, not skipped
+    }
     e[k] = m;
   }
   return e;
 }
 
+// A NaN anywhere makes the maximum NaN (std::max would drop it and report
+// the largest finite value, so a non-finite sample could pass a check); a
+// NaN metric is written null and fails its check (docs/reliability.md).
 double max_of(const std::vector<double>& v) {
   double m = 0.0;
-  for (double x : v) m = std::max(m, x);
+  for (double x : v) {
+    if (std::isnan(x)) return x;
+    m = std::max(m, x);
+  }
   return m;
 }
 
 double max_abs_of(const std::vector<double>& v) {
   double m = 0.0;
-  for (double x : v) m = std::max(m, std::abs(x));
+  for (double x : v) {
+    if (std::isnan(x)) return x;
+    m = std::max(m, std::abs(x));
+  }
   return m;
 }
 
@@ -44,8 +55,11 @@ double first_time_above(const std::vector<double>& t, const std::vector<double>&
 }
 
 double ErrorStats::add(const Eigen::MatrixXd& x, const Eigen::MatrixXd& r) {
-  const double e = (x - r).cwiseAbs().maxCoeff();
-  max_abs = std::max(max_abs, e);
+  // Eigen's maxCoeff and std::max both may skip a NaN: a non-finite entry
+  // makes this sample's error, and every statistic from then on, NaN.
+  const bool finite = x.allFinite() && r.allFinite();
+  const double e = finite ? (x - r).cwiseAbs().maxCoeff() : std::nan("");
+  max_abs = std::isnan(max_abs) || std::isnan(e) ? std::nan("") : std::max(max_abs, e);
   max_ref = std::max(max_ref, r.cwiseAbs().maxCoeff());
   sum_sq += (x - r).squaredNorm();
   count += x.size();

@@ -13,6 +13,8 @@
 #include "crossdyn/version.hpp"
 #include "engine/registry.hpp"
 #include "harness/jobs.hpp"
+#include "harness/limits.hpp"
+#include "io/interrupt.hpp"
 #include "results/document.hpp"
 #include "results/junit.hpp"
 
@@ -185,6 +187,8 @@ bool any_failed(const Json& results) {
 }
 
 Json run_suite(const Suite& suite, const RunOptions& options) {
+  check_limits(suite);              // before any work (docs/reliability.md, "Limits")
+  io::install_interrupt_handler();  // SIGINT/SIGTERM: children killed, no temp file left
   int jobs = options.jobs > 0 ? options.jobs : suite.jobs;
   if (jobs <= 0) jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   auto progress = [&](const char* phase) {

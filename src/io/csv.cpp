@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "crossdyn/engine.hpp"
+#include "io/interrupt.hpp"
 
 namespace crossdyn::io {
 namespace {
@@ -103,7 +104,10 @@ OutputFile::OutputFile(const std::string& path) : path_(path) {
     return;
   }
   tmp_ = path + ".tmp-" + std::to_string(::getpid());
+  install_interrupt_handler();  // an interrupted run removes tmp_ (io/interrupt.hpp)
+  register_temp_file(tmp_);
   file_ = std::fopen(tmp_.c_str(), "w");
+  if (!file_) unregister_temp_file(tmp_);
   if (!file_) throw InputError(path + ": cannot write output file (" + std::strerror(errno) + ")");
 }
 
@@ -112,6 +116,7 @@ OutputFile::~OutputFile() {
     std::fclose(file_);
     if (!committed_) std::remove(tmp_.c_str());
   }
+  if (!tmp_.empty()) unregister_temp_file(tmp_);
 }
 
 void OutputFile::write_row(const std::vector<std::string>& cells) {

@@ -3,6 +3,7 @@
 #include "results/junit.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 namespace crossdyn::report {
@@ -57,7 +58,24 @@ std::string file_stem(const std::string& name) {
     s += ok ? c : '_';
   }
   if (s.empty() || s[0] == '.' || s[0] == '-') s = "_" + s;
+  // File names are at most 255 bytes (NAME_MAX): a long name keeps its
+  // first 80 characters and gets the FNV-1a hash of the whole, so distinct
+  // long names stay distinct and every run names the file the same.
+  if (s.size() > 96) {
+    std::uint32_t h = 2166136261u;
+    for (unsigned char c : name) h = (h ^ c) * 16777619u;
+    char hex[12];
+    std::snprintf(hex, sizeof hex, "_%08x", h);
+    s = s.substr(0, 80) + hex;
+  }
   return s;
+}
+
+std::string one_line(const std::string& s) {
+  std::string o = s;
+  for (char& c : o)
+    if (c == '\n' || c == '\r') c = ' ';
+  return o;
 }
 
 std::string gnuplot_quote(const std::string& s) {

@@ -16,8 +16,12 @@ std::string short_number(double v);
 std::string exact_number(double v);
 // A JSON value as one line of text: strings bare, numbers short, arrays "[a, b]".
 std::string brief(const Json& v);
-// A name safe in a file name: [A-Za-z0-9._-], everything else '_'.
+// A name safe in a file name: [A-Za-z0-9._-], everything else '_'; at most 96
+// characters (a longer one: its first 80 and a hash of the whole).
 std::string file_stem(const std::string& name);
+// Text with every newline and carriage return replaced by a space: safe in
+// a one-line comment of a script (a newline would start a command).
+std::string one_line(const std::string& s);
 // A string as a gnuplot single-quoted literal ('' for ', newlines dropped).
 std::string gnuplot_quote(const std::string& s);
 // A CSV field, quoted if it holds a comma, quote or newline.

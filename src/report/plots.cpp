@@ -43,7 +43,7 @@ std::string image_path(const Plot& p) { return "plots/" + p.name + ".svg"; }
 
 std::string gnuplot_script(const Plot& p) {
   std::ostringstream s;
-  s << "# crossdyn report plot: " << p.title << "\n"
+  s << "# crossdyn report plot: " << one_line(p.title) << "\n"
     << "# Run from the report directory: gnuplot " << script_path(p) << "\n"
     << "set terminal svg size 960,560 dynamic noenhanced font 'sans,12' background '#ffffff'\n"
     << "set encoding utf8\n"

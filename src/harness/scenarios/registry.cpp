@@ -14,7 +14,8 @@
   X(driven)                        \
   X(zero_gravity_spin)             \
   X(timestep_sweep)                \
-  X(integrator_matched)
+  X(integrator_matched)            \
+  X(divergence)
 
 namespace crossdyn::harness {
 
