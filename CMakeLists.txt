@@ -45,6 +45,7 @@ file(RELATIVE_PATH CROSSDYN_PLUGIN_DIR_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_
      ${CMAKE_INSTALL_PREFIX}/${CROSSDYN_INSTALL_PLUGIN_DIR})
 
 include(cmake/CrossdynAdapter.cmake)
+include(cmake/CrossdynSanitize.cmake)
 
 add_subdirectory(src)
 add_subdirectory(adapters)
@@ -55,6 +56,8 @@ if(CROSSDYN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+elseif(CROSSDYN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(CROSSDYN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake pkg-config git clang-format
+  # libFuzzer targets (scripts/test.sh --fuzz): clang and its runtime libraries
+  clang libclang-rt-14-dev
   # libraries crossdyn links
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libboost-dev libgtest-dev libgmock-dev libbenchmark-dev

@@ -2,25 +2,101 @@
 # Builds crossdyn with every engine found and runs all tests, as CI does:
 # installs missing Debian packages, configures with -Werror, checks
 # formatting against .clang-format, builds, runs ctest.
-#   ./scripts/test.sh            (build tree: build-test/)
+#   ./scripts/test.sh              the normal pass (build tree: build-test/)
+#   ./scripts/test.sh --sanitize   also: ASan + UBSan build (build-asan/), its ctest
+#   ./scripts/test.sh --fuzz       also: libFuzzer targets (clang, build-fuzz/), 60 s each
+#   ./scripts/test.sh --ci         all three: what .ci/run calls (docs/reliability.md)
+#   ./scripts/test.sh --only-sanitize / --only-fuzz   that pass alone, no normal pass
+# Environment: CROSSDYN_BUILD_DIR (build-test), CROSSDYN_ASAN_BUILD_DIR
+# (build-asan), CROSSDYN_FUZZ_BUILD_DIR (build-fuzz), CROSSDYN_FUZZ_SECONDS
+# (60, per target).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+normal=1 sanitize=0 fuzz=0
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) sanitize=1 ;;
+    --fuzz) fuzz=1 ;;
+    --ci) sanitize=1 fuzz=1 ;;
+    --only-sanitize) normal=0 sanitize=1 ;;
+    --only-fuzz) normal=0 fuzz=1 ;;
+    *) echo "test.sh: unknown option $arg (see the comment at the top)" >&2; exit 2 ;;
+  esac
+done
+
 ./scripts/install-deps.sh
-
-echo "== clang-format check" >&2
-files=$(git ls-files '*.cpp' '*.hpp' '*.h' 2>/dev/null || find src include adapters tests bench -name '*.[ch]pp')
-clang-format --dry-run --Werror $files
-
-build=${CROSSDYN_BUILD_DIR:-build-test}
 jobs=$(nproc)
-echo "== configure and build ($build, -j$jobs)" >&2
-mkdir -p "$build"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_WERROR=ON >"$build/configure.log" 2>&1 ||
-  { cat "$build/configure.log"; exit 1; }
-grep -A20 "crossdyn configure summary" "$build/configure.log" | sed -n '1,12p' >&2
-cmake --build "$build" -j"$jobs"
+start=$SECONDS
+stamp() { echo "== [$((SECONDS - start)) s] $*" >&2; }
 
-echo "== tests" >&2
-cd "$build"
-ctest --output-on-failure -j"$jobs" --timeout 600
+if [ $normal -eq 1 ]; then
+  stamp "clang-format check"
+  files=$(git ls-files '*.cpp' '*.hpp' '*.h' 2>/dev/null || find src include adapters tests bench -name '*.[ch]pp')
+  clang-format --dry-run --Werror $files
+
+  build=${CROSSDYN_BUILD_DIR:-build-test}
+  stamp "configure and build ($build, -j$jobs)"
+  mkdir -p "$build"
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_WERROR=ON >"$build/configure.log" 2>&1 ||
+    { cat "$build/configure.log"; exit 1; }
+  grep -A20 "crossdyn configure summary" "$build/configure.log" | sed -n '1,12p' >&2
+  cmake --build "$build" -j"$jobs"
+
+  stamp "tests"
+  (cd "$build" && ctest --output-on-failure -j"$jobs" --timeout 600)
+fi
+
+if [ $sanitize -eq 1 ]; then
+  # Every test under ASan + UBSan except (docs/reliability.md, "Sanitizers"):
+  #  - Sdk.OutOfTreeAdapter: installs crossdyn and builds the example adapter
+  #    as a separate CMake project without the sanitizers; it tests packaging,
+  #    which the normal pass covers, and would double the pass's build time.
+  #  - the benchmarks (not built: timing under ASan means nothing).
+  asan=${CROSSDYN_ASAN_BUILD_DIR:-build-asan}
+  stamp "configure and build with -fsanitize=address,undefined ($asan, -j$jobs)"
+  mkdir -p "$asan"
+  cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_SANITIZE=ON \
+    -DCROSSDYN_BUILD_BENCHMARKS=OFF >"$asan/configure.log" 2>&1 || { cat "$asan/configure.log"; exit 1; }
+  cmake --build "$asan" -j"$jobs"
+  stamp "tests under the sanitizers"
+  supp=$PWD/tests/reliability/sanitizers
+  # detect_leaks: LeakSanitizer at exit (forked jobs _exit and are not checked);
+  # abort_on_error so a finding is a crash ctest reports, halt_on_error for UBSan.
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+  export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
+  (cd "$asan" && ctest --output-on-failure -j"$jobs" --timeout 1200 -E '^Sdk\.OutOfTreeAdapter$')
+fi
+
+if [ $fuzz -eq 1 ]; then
+  fz=${CROSSDYN_FUZZ_BUILD_DIR:-build-fuzz}
+  seconds=${CROSSDYN_FUZZ_SECONDS:-60}
+  stamp "configure and build the fuzz targets with clang ($fz)"
+  mkdir -p "$fz"
+  CC=clang CXX=clang++ cmake -S . -B "$fz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_FUZZ=ON \
+    -DCROSSDYN_BUILD_TESTS=OFF -DCROSSDYN_BUILD_BENCHMARKS=OFF >"$fz/configure.log" 2>&1 ||
+    { cat "$fz/configure.log"; exit 1; }
+  targets=$(cut -d' ' -f1 "$fz/fuzz-targets.txt")
+  # crossdyn-analytic: the suite loader checks engine ids against the plugins found.
+  cmake --build "$fz" -j"$jobs" --target $(printf 'fuzz_%s ' $targets) crossdyn-analytic
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  while read -r target seeds; do
+    stamp "fuzz_$target for $seconds s"
+    corpus="$fz/corpus/$target"
+    mkdir -p "$corpus" "$fz/crashes/$target"
+    # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: over
+    # 2 GB is a memory blow-up; both are findings. -jobs 1: one process.
+    "$fz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+      -print_final_stats=1 -artifact_prefix="$fz/crashes/$target/" "$corpus" $seeds </dev/null \
+      >"$fz/fuzz_$target.log" 2>&1 || {
+      tail -60 "$fz/fuzz_$target.log"
+      echo "test.sh: fuzz_$target found a crash, leak, hang or uncaught exception: input in $fz/crashes/$target/;" \
+        "add it to tests/fuzz/regressions/$target/ once fixed" >&2
+      exit 1
+    }
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$fz/fuzz_$target.log" | sed "s/^/fuzz_$target: /" >&2
+  done <"$fz/fuzz-targets.txt"
+fi
+stamp "all passes green"

@@ -88,6 +88,12 @@ gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 add_executable(results_match harness/results_match.cpp)
 target_link_libraries(results_match PRIVATE crossdyn_core crossdyn_warnings)
 
+# Fuzz targets' replay over their seeds and regressions (tests/fuzz/).
+add_subdirectory(fuzz)
+
+# Reliability: determinism, interruption, divergence, hostile input, limits, plugins.
+add_subdirectory(reliability)
+
 # Reports: links exist, HTML self-contained, plots labelled (tests/report/).
 add_subdirectory(report)
 
