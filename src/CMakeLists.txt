@@ -53,6 +53,7 @@ file(GLOB CROSSDYN_SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(crossdyn_core STATIC
   io/csv.cpp
   io/files.cpp
+  io/interrupt.cpp
   engine/registry.cpp
   results/engine_json.cpp
   results/document.cpp
@@ -68,6 +69,7 @@ add_library(crossdyn_core STATIC
   harness/metrics.cpp
   harness/jobs.cpp
   harness/run_suite.cpp
+  harness/limits.cpp
   harness/shard.cpp
   ${CROSSDYN_SCENARIO_SOURCES})
 target_include_directories(crossdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
