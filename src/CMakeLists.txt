@@ -52,6 +52,7 @@ add_library(crossdyn_core STATIC
   results/engine_json.cpp
   results/document.cpp
   results/junit.cpp
+  results/baseline.cpp
   harness/suite_reader.cpp
   harness/suite.cpp
   harness/scenario.cpp
@@ -103,7 +104,8 @@ add_executable(crossdyn
   cli/commands_info.cpp
   cli/commands_validate.cpp
   cli/commands_conformance.cpp
-  cli/commands_report.cpp)
+  cli/commands_report.cpp
+  cli/commands_diff.cpp)
 # `crossdyn conformance` finds the installed models relative to bin/, else the source tree's.
 file(RELATIVE_PATH CROSSDYN_DATA_DIR_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
      ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/crossdyn)

@@ -15,6 +15,7 @@ void add_export(CLI::App& app);
 void add_validate(CLI::App& app);
 void add_report(CLI::App& app);
 void add_conformance(CLI::App& app);
+void add_diff(CLI::App& app);
 
 // The command line as typed, for the results' provenance block.
 extern std::string g_command_line;

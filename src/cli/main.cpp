@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   crossdyn::cli::add_validate(app);
   crossdyn::cli::add_report(app);
   crossdyn::cli::add_conformance(app);
+  crossdyn::cli::add_diff(app);
   for (int i = 0; i < argc; ++i) crossdyn::cli::g_command_line += (i ? " " : "") + std::string(argv[i]);
   try {
     app.parse(argc, argv);

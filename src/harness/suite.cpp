@@ -220,7 +220,7 @@ Suite load_suite(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  r.keys(root, "", {"name", "model", "models", "engines", "scenarios", "timeout", "jobs"});
+  r.keys(root, "", {"name", "model", "models", "engines", "scenarios", "timeout", "jobs", "baseline_factor"});
 
   Suite suite;
   suite.path = path;
@@ -229,6 +229,11 @@ Suite load_suite(const std::string& path) {
   suite.models = read_models(r, root, path);
   if (root["timeout"]) suite.timeout = r.positive(root["timeout"], "timeout");
   if (root["jobs"]) suite.jobs = static_cast<int>(r.number(root["jobs"], "jobs"));
+  if (root["baseline_factor"]) {
+    suite.baseline_factor = r.number(root["baseline_factor"], "baseline_factor");
+    if (!(suite.baseline_factor >= 1.0))
+      r.fail(root["baseline_factor"], "baseline_factor", "must be at least 1");
+  }
 
   // engines: a list of ids, or of {id, options, label, optional}
   const YAML::Node engines = root["engines"];

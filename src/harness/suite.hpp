@@ -40,6 +40,8 @@ struct Suite {
   std::vector<ScenarioSpec> scenarios;
   double timeout = 300.0;  // [s] per job
   int jobs = 0;            // parallel jobs; 0: one per core
+  // validate --baseline: a check this many times worse than the baseline fails
+  double baseline_factor = 2.0;
 
   const SuiteModel& model(const std::string& model_name) const;
 };
