@@ -53,6 +53,7 @@ add_library(crossdyn_core STATIC
   results/document.cpp
   results/junit.cpp
   results/baseline.cpp
+  results/causes.cpp
   harness/suite_reader.cpp
   harness/suite.cpp
   harness/scenario.cpp

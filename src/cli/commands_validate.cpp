@@ -13,6 +13,7 @@
 #include "io/files.hpp"
 #include "report/report.hpp"
 #include "results/baseline.hpp"
+#include "results/causes.hpp"
 #include "results/junit.hpp"
 
 namespace crossdyn::cli {
@@ -64,6 +65,9 @@ void add_validate(CLI::App& app) {
       io::write_file_atomic(args->summary, md.str());
     }
     results::write_table(results, std::cout);
+    const auto causes = results::likely_causes(results);
+    if (!causes.empty()) std::cout << "\nlikely causes (from the figures above):\n";
+    for (const auto& c : causes) std::cout << "  " << c.engine << " on " << c.model << ": " << c.text << "\n";
     if (harness::any_failed(results)) g_exit_status = 1;
   });
 }

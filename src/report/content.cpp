@@ -2,6 +2,7 @@
 
 #include "report/overview.hpp"
 #include "report/values.hpp"
+#include "results/causes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -83,6 +84,14 @@ void summary(Document& doc, const Json& r) {
   if (!bad.empty()) {
     doc.heading(3, "Failed and unresolved checks");
     doc.list(bad);
+  }
+  std::vector<std::string> causes;
+  for (const results::Cause& c : results::likely_causes(r))
+    causes.push_back(c.engine + " on " + c.model + " (" + c.rule + "): " + c.text);
+  if (!causes.empty()) {
+    doc.heading(3, "Likely causes");
+    doc.paragraph("Derived from the measured figures by rules (docs/results-format.md, \"Likely causes\").");
+    doc.list(causes);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "crossdyn/engine.hpp"
+#include "results/causes.hpp"
 #include "results/document.hpp"
 
 namespace crossdyn::results {
@@ -261,6 +262,11 @@ void write_summary_markdown(const Json& r, std::ostream& out) {
     out << "**Failed checks** (" << fails.size() << ")\n\n" << header;
     for (std::size_t i = 0; i < fails.size() && i < kRows; ++i) row(fails[i]);
     if (fails.size() > kRows) out << "\n… and " << fails.size() - kRows << " more (results.json has all).\n";
+    out << "\n";
+  }
+  if (const auto causes = likely_causes(r); !causes.empty()) {
+    out << "**Likely causes**\n\n";
+    for (const Cause& c : causes) out << "- " << c.engine << " on " << c.model << ": " << c.text << "\n";
     out << "\n";
   }
   if (r.contains("baseline")) {

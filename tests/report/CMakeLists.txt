@@ -14,7 +14,7 @@ target_include_directories(report_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(report_unit_tests PRIVATE crossdyn_report GTest::gtest_main crossdyn_warnings)
 gtest_discover_tests(report_unit_tests TEST_PREFIX "report." DISCOVERY_TIMEOUT 30)
 
-add_executable(report_baseline_tests test_baseline.cpp)
+add_executable(report_baseline_tests test_baseline.cpp test_causes.cpp)
 target_include_directories(report_baseline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(report_baseline_tests PRIVATE CROSSDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                          CROSSDYN_EXE="$<TARGET_FILE:crossdyn>")
