@@ -5,6 +5,7 @@
 // short Markdown summary for a CI job summary or a pull-request comment.
 #include <unistd.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -22,8 +23,8 @@ std::string g_command_line;
 
 void add_validate(CLI::App& app) {
   struct Args {
-    std::string suite, out, junit, baseline, summary;
-    int jobs = 0;
+    std::string suite, out, junit, shard, baseline, summary;
+    int jobs = 0, shard_count = 0;
     bool allow_missing = false;
   };
   auto args = std::make_shared<Args>();
@@ -41,7 +42,16 @@ void add_validate(CLI::App& app) {
   cmd->add_flag("--allow-missing", args->allow_missing,
                 "engines this crossdyn was built without are reported, not failed (a suite entry can "
                 "say `optional: true` instead)");
+  cmd->add_option("--shard", args->shard,
+                  "run shard K/N of the engine x scenario x model jobs, or `auto` (Slurm array, Kubernetes "
+                  "indexed Job); `crossdyn merge` joins the shards (docs/scaling.md)");
+  cmd->add_option("--shard-count", args->shard_count,
+                  "N for --shard auto in a Kubernetes indexed Job (else $CROSSDYN_SHARD_COUNT)");
   cmd->callback([args] {
+    harness::Shard shard;
+    if (!args->shard.empty())
+      shard =
+          harness::parse_shard(args->shard, args->shard_count, [](const char* v) { return std::getenv(v); });
     const harness::Suite suite = harness::load_suite(args->suite);
     results::Json baseline;
     if (!args->baseline.empty()) baseline = report::load_results(args->baseline);  // bad input before the run
@@ -50,6 +60,7 @@ void add_validate(CLI::App& app) {
     options.allow_missing = args->allow_missing;
     options.progress = ::isatty(STDERR_FILENO);
     options.command_line = g_command_line;
+    options.shard = shard;
     results::Json results = harness::run_suite(suite, options);
     if (!args->baseline.empty())
       results::apply_baseline(results, baseline, suite.baseline_factor, args->baseline);
