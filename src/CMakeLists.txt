@@ -58,6 +58,8 @@ add_library(crossdyn_core STATIC
   results/engine_json.cpp
   results/document.cpp
   results/junit.cpp
+  results/baseline.cpp
+  results/causes.cpp
   harness/suite_reader.cpp
   harness/suite.cpp
   harness/scenario.cpp
@@ -113,7 +115,8 @@ add_executable(crossdyn
   cli/commands_conformance.cpp
   cli/commands_report.cpp
   cli/commands_merge.cpp
-  cli/commands_model.cpp)
+  cli/commands_model.cpp
+  cli/commands_diff.cpp)
 # `crossdyn conformance` finds the installed models relative to bin/, else the source tree's.
 file(RELATIVE_PATH CROSSDYN_DATA_DIR_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
      ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/crossdyn)

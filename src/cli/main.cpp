@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   crossdyn::cli::add_conformance(app);
   crossdyn::cli::add_merge(app);
   crossdyn::cli::add_model(app);
+  crossdyn::cli::add_diff(app);
   for (int i = 0; i < argc; ++i) crossdyn::cli::g_command_line += (i ? " " : "") + std::string(argv[i]);
   try {
     app.parse(argc, argv);

@@ -220,7 +220,9 @@ Suite load_suite(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  r.keys(root, "", {"name", "model", "models", "engines", "scenarios", "timeout", "jobs", "reference"});
+  r.keys(
+      root, "",
+      {"name", "model", "models", "engines", "scenarios", "timeout", "jobs", "reference", "baseline_factor"});
 
   Suite suite;
   suite.path = path;
@@ -230,6 +232,11 @@ Suite load_suite(const std::string& path) {
   if (root["timeout"]) suite.timeout = r.positive(root["timeout"], "timeout");
   if (root["jobs"]) suite.jobs = static_cast<int>(r.number(root["jobs"], "jobs"));
   if (root["reference"]) suite.reference = read_reference_settings(r, root["reference"]);
+  if (root["baseline_factor"]) {
+    suite.baseline_factor = r.number(root["baseline_factor"], "baseline_factor");
+    if (!(suite.baseline_factor >= 1.0))
+      r.fail(root["baseline_factor"], "baseline_factor", "must be at least 1");
+  }
 
   // engines: a list of ids, or of {id, options, label, optional}
   const YAML::Node engines = root["engines"];

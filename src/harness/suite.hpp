@@ -41,6 +41,8 @@ struct Suite {
   double timeout = 300.0;       // [s] per job
   int jobs = 0;                 // parallel jobs; 0: one per core
   ReferenceSettings reference;  // precision and tolerance of every reference (key `reference`)
+  // validate --baseline: a check this many times worse than the baseline fails
+  double baseline_factor = 2.0;
 
   const SuiteModel& model(const std::string& model_name) const;
 };
