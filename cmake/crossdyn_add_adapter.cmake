@@ -43,7 +43,12 @@ function(crossdyn_add_adapter name)
     LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY}
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
-  target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  # Every symbol resolved at link time, except in clang's sanitizer builds,
+  # where the plugin's ASan/UBSan hooks are resolved by the executable's
+  # runtime (cmake/CrossdynSanitize.cmake).
+  if(NOT CROSSDYN_PLUGINS_ALLOW_UNDEFINED)
+    target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  endif()
   if(ARG_INSTALL OR CROSSDYN_ADAPTER_INSTALL)
     install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/crossdyn/plugins)
   endif()

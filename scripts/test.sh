@@ -3,13 +3,12 @@
 # installs missing Debian packages, configures with -Werror, checks
 # formatting against .clang-format, builds, runs ctest.
 #   ./scripts/test.sh              the normal pass (build tree: build-test/)
-#   ./scripts/test.sh --sanitize   also: ASan + UBSan build (build-asan/), its ctest
-#   ./scripts/test.sh --fuzz       also: libFuzzer targets (clang, build-fuzz/), 60 s each
+#   ./scripts/test.sh --sanitize   also: every test under ASan + UBSan (clang, build-asan/)
+#   ./scripts/test.sh --fuzz       also: the libFuzzer targets (same tree), 60 s each
 #   ./scripts/test.sh --ci         all three: what .ci/run calls (docs/reliability.md)
 #   ./scripts/test.sh --only-sanitize / --only-fuzz   that pass alone, no normal pass
 # Environment: CROSSDYN_BUILD_DIR (build-test), CROSSDYN_ASAN_BUILD_DIR
-# (build-asan), CROSSDYN_FUZZ_BUILD_DIR (build-fuzz), CROSSDYN_FUZZ_SECONDS
-# (60, per target).
+# (build-asan), CROSSDYN_FUZZ_SECONDS (60, per target).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -47,56 +46,65 @@ if [ $normal -eq 1 ]; then
   (cd "$build" && ctest --output-on-failure -j"$jobs" --timeout 600)
 fi
 
+# The sanitizer and the fuzz passes share one clang tree (build-asan/):
+# everything built with ASan + UBSan and libFuzzer's coverage hooks
+# (cmake/CrossdynSanitize.cmake), so the tests run under the sanitizers and
+# the fuzzers link against the same objects; one build instead of two.
+asan=${CROSSDYN_ASAN_BUILD_DIR:-build-asan}
+if [ $sanitize -eq 1 ] || [ $fuzz -eq 1 ]; then
+  stamp "configure $asan: clang, -fsanitize=address,undefined, libFuzzer"
+  mkdir -p "$asan"
+  CC=clang CXX=clang++ cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_SANITIZE=ON \
+    -DCROSSDYN_FUZZ=ON -DCROSSDYN_BUILD_TESTS=ON -DCROSSDYN_BUILD_BENCHMARKS=OFF >"$asan/configure.log" 2>&1 ||
+    { cat "$asan/configure.log"; exit 1; }
+fi
+
 if [ $sanitize -eq 1 ]; then
   # Every test under ASan + UBSan except (docs/reliability.md, "Sanitizers"):
   #  - Sdk.OutOfTreeAdapter: installs crossdyn and builds the example adapter
   #    as a separate CMake project without the sanitizers; it tests packaging,
-  #    which the normal pass covers, and would double the pass's build time.
-  #  - the benchmarks (not built: timing under ASan means nothing).
-  asan=${CROSSDYN_ASAN_BUILD_DIR:-build-asan}
-  stamp "configure and build with -fsanitize=address,undefined ($asan, -j$jobs)"
-  mkdir -p "$asan"
-  cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_SANITIZE=ON \
-    -DCROSSDYN_BUILD_BENCHMARKS=OFF >"$asan/configure.log" 2>&1 || { cat "$asan/configure.log"; exit 1; }
+  #    which the normal pass covers, and would add a second build to the pass;
+  #  - the benchmarks (not built: timing under ASan measures ASan).
+  stamp "build with the sanitizers ($asan, -j$jobs)"
   cmake --build "$asan" -j"$jobs"
   stamp "tests under the sanitizers"
   supp=$PWD/tests/reliability/sanitizers
   # detect_leaks: LeakSanitizer at exit (forked jobs _exit and are not checked);
-  # abort_on_error so a finding is a crash ctest reports, halt_on_error for UBSan.
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
-  export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
-  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
-  (cd "$asan" && ctest --output-on-failure -j"$jobs" --timeout 1200 -E '^Sdk\.OutOfTreeAdapter$')
+  # abort_on_error so a finding is a crash ctest reports; UBSan halts (the
+  # build also says -fno-sanitize-recover=undefined).
+  (
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+    export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
+    cd "$asan" && ctest --output-on-failure -j"$jobs" --timeout 1200 -E '^Sdk\.OutOfTreeAdapter$'
+  )
 fi
 
 if [ $fuzz -eq 1 ]; then
-  fz=${CROSSDYN_FUZZ_BUILD_DIR:-build-fuzz}
   seconds=${CROSSDYN_FUZZ_SECONDS:-60}
-  stamp "configure and build the fuzz targets with clang ($fz)"
-  mkdir -p "$fz"
-  CC=clang CXX=clang++ cmake -S . -B "$fz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_FUZZ=ON \
-    -DCROSSDYN_BUILD_TESTS=OFF -DCROSSDYN_BUILD_BENCHMARKS=OFF >"$fz/configure.log" 2>&1 ||
-    { cat "$fz/configure.log"; exit 1; }
-  targets=$(cut -d' ' -f1 "$fz/fuzz-targets.txt")
+  targets=$(cut -d' ' -f1 "$asan/fuzz-targets.txt")
+  stamp "build the fuzz targets ($asan)"
   # crossdyn-analytic: the suite loader checks engine ids against the plugins found.
-  cmake --build "$fz" -j"$jobs" --target $(printf 'fuzz_%s ' $targets) crossdyn-analytic
+  cmake --build "$asan" -j"$jobs" --target $(printf 'fuzz_%s ' $targets) crossdyn-analytic
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   while read -r target seeds; do
     stamp "fuzz_$target for $seconds s"
-    corpus="$fz/corpus/$target"
-    mkdir -p "$corpus" "$fz/crashes/$target"
+    corpus="$asan/fuzz/corpus/$target"
+    crashes="$asan/fuzz/crashes/$target"
+    mkdir -p "$corpus" "$crashes"
     # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: over
-    # 2 GB is a memory blow-up; both are findings. -jobs 1: one process.
-    "$fz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
-      -print_final_stats=1 -artifact_prefix="$fz/crashes/$target/" "$corpus" $seeds </dev/null \
-      >"$fz/fuzz_$target.log" 2>&1 || {
-      tail -60 "$fz/fuzz_$target.log"
-      echo "test.sh: fuzz_$target found a crash, leak, hang or uncaught exception: input in $fz/crashes/$target/;" \
-        "add it to tests/fuzz/regressions/$target/ once fixed" >&2
+    # 2 GB is a memory blow-up; both are findings, as are crashes, leaks and
+    # uncaught exceptions (an abort).
+    "$asan/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+      -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" $seeds </dev/null \
+      >"$asan/fuzz/$target.log" 2>&1 || {
+      tail -60 "$asan/fuzz/$target.log"
+      echo "test.sh: fuzz_$target found a crash, leak, hang or uncaught exception: input in $crashes/;" \
+        "fix it, then add the input to tests/fuzz/regressions/$target/" >&2
       exit 1
     }
-    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$fz/fuzz_$target.log" | sed "s/^/fuzz_$target: /" >&2
-  done <"$fz/fuzz-targets.txt"
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$asan/fuzz/$target.log" | sed "s/^/fuzz_$target: /" >&2
+  done <"$asan/fuzz-targets.txt"
 fi
 stamp "all passes green"

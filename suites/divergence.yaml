@@ -34,7 +34,13 @@ scenarios:
     thresholds:
       blowup_missed: 0
   # A step far too large for the arm's fastest motion: released spinning
-  # at 50 rad/s with dt = 0.5 s, explicit schemes gain energy every step.
+  # at 50 rad/s with dt = 0.5 s, explicit schemes gain energy every step
+  # and run away within 2 steps (measured). The implicit and
+  # velocity-level schemes (mujoco:implicit, bullet-rigid's sequential
+  # impulses, ODE's step and quickstep) damp instead: measured bounded
+  # over the 1000 steps (|q|, |qd| <= 1.2e4, <= 45, <= 61), which is their
+  # stability, not a hidden blow-up, so they are measured and reported
+  # here, not checked; the huge torque above blows every engine up.
   - name: huge_dt
     type: divergence
     q0: [0.3, -0.2, 0.1]
@@ -42,4 +48,4 @@ scenarios:
     dt: 0.5
     steps: 1000
     thresholds:
-      blowup_missed: 0
+      blowup_missed: {default: 0, mujoco:implicit: none, bullet-rigid: none, ode: none}

@@ -30,6 +30,7 @@ double number(const Json& params, const char* key) {
 
 void check_limits(const Suite& suite) {
   std::int64_t jobs = 0;
+  double rows = 0.0;  // kMaxSuiteRows
   for (const ScenarioSpec& s : suite.scenarios) {
     const std::string at = "scenarios." + s.name;
     const std::size_t models = s.models.empty() ? suite.models.size() : s.models.size();
@@ -41,13 +42,14 @@ void check_limits(const Suite& suite) {
       const Json p = s.scenario->params(m);
       if (const double n = number(p, "states"); n > kMaxStates)
         over(suite, at + ".states", "states", n, kMaxStates);
+      if (const double n = number(p, "states"); n > 0) rows += n * static_cast<double>(engines);
       if (const double n = number(p, "steps"); n > kMaxSteps)
         over(suite, at + ".steps", "steps", n, kMaxSteps);
-      double dt = number(p, "dt");
+      double dt = number(p, "dt"), runs = 1.0;
       if (const auto it = p.find("dts"); it != p.end() && it->is_array() && !it->empty()) {
         if (static_cast<std::int64_t>(it->size()) > kMaxSweepSteps)
           over(suite, at + ".dts", "steps in the sweep", static_cast<double>(it->size()), kMaxSweepSteps);
-        dt = INFINITY;
+        dt = INFINITY, runs = static_cast<double>(it->size());
         for (const Json& d : *it)
           if (d.is_number()) dt = std::min(dt, d.get<double>());
       }
@@ -62,8 +64,12 @@ void check_limits(const Suite& suite) {
       if (samples > kMaxSamples)
         over(suite, at + ".sample_interval", "duration / sample_interval (samples on model " + m.name + ")",
              samples, kMaxSamples);
+      rows += samples * runs * static_cast<double>(engines);
     }
   }
+  if (rows > static_cast<double>(kMaxSuiteRows))
+    over(suite, "scenarios", "rows of every series together (states or samples x engines)", rows,
+         kMaxSuiteRows);
   if (jobs > kMaxJobs)
     over(suite, "scenarios", "jobs (scenario x model x engine)", static_cast<double>(jobs), kMaxJobs);
 }

@@ -10,13 +10,21 @@
 
 namespace crossdyn::harness {
 
-inline constexpr std::int64_t kMaxStates = 100'000;  // random states of one scenario (`states:`)
-inline constexpr std::int64_t kMaxSteps =
-    10'000'000;  // steps of one run: duration / dt (smallest dt of a sweep)
-inline constexpr std::int64_t kMaxSamples =
-    100'000;  // samples of one series: duration / max(sample_interval, dt)
-inline constexpr std::int64_t kMaxJobs = 10'000;    // jobs of a suite: scenario x model x engine
-inline constexpr std::int64_t kMaxSweepSteps = 64;  // dts of one timestep sweep
+// Random states of one scenario (`states:`).
+inline constexpr std::int64_t kMaxStates = 100'000;
+// Steps of one run: duration / dt (a sweep: its smallest dt).
+inline constexpr std::int64_t kMaxSteps = 10'000'000;
+// Samples of one series: duration / max(sample_interval, dt).
+inline constexpr std::int64_t kMaxSamples = 100'000;
+// Jobs of a suite: scenario x model x engine.
+inline constexpr std::int64_t kMaxJobs = 10'000;
+// dts of one timestep sweep.
+inline constexpr std::int64_t kMaxSweepSteps = 64;
+// Rows of every series of a suite together: states, or samples x dts, times
+// the engines, summed over scenarios and models. The parent holds them all
+// in results.json: one run of 1e5 samples measured 130 MB peak
+// (docs/reliability.md, "Limits").
+inline constexpr std::int64_t kMaxSuiteRows = 1'000'000;
 
 // Throws InputError "SUITE: scenarios.NAME.KEY: ..." for the first limit a
 // suite exceeds.

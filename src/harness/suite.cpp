@@ -113,7 +113,8 @@ EngineSpec read_engine(const Reader& r, const YAML::Node& e, const std::string& 
   }
   if (e.IsMap() && e["options"])
     for (const auto& kv : e["options"])
-      spec.options[kv.first.as<std::string>()] = kv.second.as<std::string>();
+      spec.options[r.text(kv.first, where + ".options key")] =
+          r.text(kv.second, where + ".options." + kv.first.Scalar());
   spec.label = spec.id;
   for (const auto& [k, v] : spec.options) spec.label += " " + k + "=" + v;
   if (e.IsMap() && e["label"]) spec.label = r.text(e["label"], where + ".label");
@@ -163,7 +164,7 @@ Thresholds read_thresholds(const Reader& r, const YAML::Node& t, const std::stri
   if (!t.IsMap()) r.fail(t, at + ".thresholds", "must map metric names to bounds");
   Thresholds out;
   for (const auto& kv : t) {
-    const std::string metric = kv.first.as<std::string>();
+    const std::string metric = r.text(kv.first, at + ".thresholds key");
     const std::string field = at + ".thresholds." + metric;
     const MetricInfo* info = type.metric(metric);
     if (!info || !info->checkable) {
@@ -179,7 +180,7 @@ Thresholds read_thresholds(const Reader& r, const YAML::Node& t, const std::stri
     };
     if (kv.second.IsMap()) {
       for (const auto& ev : kv.second) {
-        const std::string key = ev.first.as<std::string>();
+        const std::string key = r.text(ev.first, field + " key");
         // "MODEL/KEY": a bound for one of this scenario's models only.
         if (const auto slash = key.find('/'); slash != std::string::npos) {
           const std::string model = key.substr(0, slash);

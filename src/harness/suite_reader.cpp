@@ -20,7 +20,8 @@ void Reader::keys(const YAML::Node& map, const std::string& where,
                   const std::set<std::string>& allowed) const {
   if (!map.IsMap()) fail(map, where, "must be a mapping");
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    // A key that is a list or a mapping is an error, not a yaml-cpp exception.
+    const std::string key = text(kv.first, where.empty() ? "key" : where + " key");
     if (!allowed.count(key)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -150,7 +151,7 @@ JointValues ScenarioInput::joints(const std::string& key, const double* fill) {
     std::string names;
     for (const SuiteModel* m : models_) names += (names.empty() ? "" : ", ") + m->name;
     for (const auto& kv : n) {
-      const std::string model = kv.first.as<std::string>();
+      const std::string model = reader_.text(kv.first, field(key) + " key");
       bool known = false;
       for (const SuiteModel* m : models_) known |= m->name == model;
       if (!known)
@@ -180,7 +181,7 @@ void ScenarioInput::fail(const std::string& key, const std::string& what) const 
 
 void ScenarioInput::finish() const {
   for (const auto& kv : entry_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = reader_.text(kv.first, where_ + " key");
     if (asked_.count(key)) continue;
     std::string list;
     for (const auto& a : asked_) list += (list.empty() ? "" : ", ") + a;

@@ -27,7 +27,11 @@ namespace {
 void reject_unknown_keys(const std::string& source, const YAML::Node& map, const std::string& where,
                          const std::set<std::string>& allowed) {
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    // A key that is a list or a mapping is an error, not a yaml-cpp exception
+    // (found by tests/fuzz/fuzz_model_file.cpp).
+    if (!kv.first.IsScalar())
+      fail(source, kv.first, where.empty() ? "key" : where, "keys must be plain names");
+    const std::string key = kv.first.Scalar();
     if (!allowed.count(key)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;

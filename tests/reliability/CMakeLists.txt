@@ -27,6 +27,10 @@ foreach(spec good:good:good twin-a:twin:twin twin-b:twin:twin other-abi:other_ab
                                                         CXX_VISIBILITY_PRESET hidden)
   list(APPEND _odd_plugins crossdyn-odd-${file})
 endforeach()
+# A real plugin cut after its first 4 kB: an ELF header whose segments are missing.
+add_custom_command(TARGET crossdyn-odd-good POST_BUILD
+                   COMMAND head -c 4096 $<TARGET_FILE:crossdyn-odd-good> > ${CROSSDYN_ODD_PLUGIN_DIR}/crossdyn-truncated.so
+                   VERBATIM)
 # Not an ELF file at all: text where the ELF header should be.
 file(WRITE ${CROSSDYN_ODD_PLUGIN_DIR}/crossdyn-corrupt.so "ELF? no: this text is not a shared library\n")
 
@@ -52,3 +56,9 @@ add_test(NAME Reliability.Interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:crossdyn> ${CMAKE_BINARY_DIR}/test-plugins
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/hang.yaml ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
 set_tests_properties(Reliability.Determinism Reliability.Interrupt PROPERTIES TIMEOUT 300 LABELS reliability)
+# Every engine's blow-up detected and located (suites/divergence.yaml); an
+# engine this build lacks is reported missing, not failed.
+add_test(NAME Reliability.DivergenceSuite
+         COMMAND $<TARGET_FILE:crossdyn> validate ${PROJECT_SOURCE_DIR}/suites/divergence.yaml --allow-missing
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/divergence)
+set_tests_properties(Reliability.DivergenceSuite PROPERTIES TIMEOUT 300 LABELS reliability)

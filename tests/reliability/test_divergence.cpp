@@ -108,9 +108,15 @@ TEST_F(Divergence, AnEngineErrorIsLocatedAndNamesTheFastestQuantity) {
   const Json r = run(Way::throws, 5);
   EXPECT_EQ(r["metrics"]["blowup_missed"], 0);
   EXPECT_EQ(r["blowup"]["step"], 5);
-  EXPECT_EQ(r["blowup"]["quantity"], "qd3");
+  EXPECT_EQ(r["blowup"]["quantity"], "qd3");  // grew by 1 a step, the others not at all
   EXPECT_EQ(r["blowup"]["how"], "engine error");
   EXPECT_THAT(r["notes"][0].get<std::string>(), ::testing::HasSubstr("scripted: the state diverged"));
+}
+
+TEST_F(Divergence, AnEngineErrorAtTheFirstStepNamesTheState) {
+  const Json r = run(Way::throws, 1);
+  EXPECT_EQ(r["blowup"]["step"], 1);
+  EXPECT_EQ(r["blowup"]["quantity"], "state");  // no earlier step to see what grew
 }
 
 TEST_F(Divergence, ARunawayIsLocatedWhereItPassesTheBound) {

@@ -77,11 +77,29 @@ TEST_F(Limits, TooManyJobs) {
   expect_refused(suite(scenarios, "[analytic:rk4, analytic:euler, analytic:rnea]"), "scenarios");
 }
 
+TEST_F(Limits, TooManyRowsInTheWholeSuite) {
+  // 11 scenarios of 1e5 samples (each at the limit) on one engine: 1.1e6 rows.
+  std::string scenarios =
+      "{name: s0, type: free_swing, q0: [0, 0, 0], dt: 1.0e-5, duration: 1.0, sample_interval: 1.0e-5}";
+  for (int i = 1; i < 11; ++i)
+    scenarios += "\n  - {name: s" + std::to_string(i) +
+                 ", type: free_swing, q0: [0, 0, 0], dt: 1.0e-5, duration: 1.0, sample_interval: 1.0e-5}";
+  expect_refused(suite(scenarios), "scenarios");
+}
+
 TEST_F(Limits, AtTheLimitIsAccepted) {
   const Suite s =
       load_suite(suite("{name: swing, type: free_swing, q0: [0, 0, 0], dt: 1.0e-6, duration: 10.0, "
                        "sample_interval: 1.0e-4}"));
   EXPECT_NO_THROW(check_limits(s));  // 1e7 steps, 1e5 samples: exactly the limits
+}
+
+// The limits leave room for every committed suite.
+TEST_F(Limits, EveryCommittedSuiteIsWithinThem) {
+  for (const auto& e : fs::directory_iterator(fs::path(CROSSDYN_SOURCE_DIR) / "suites")) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(check_limits(load_suite(e.path().string()))) << e.path();
+  }
 }
 
 TEST_F(Limits, TooManyLinksNamesTheField) {

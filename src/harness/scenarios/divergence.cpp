@@ -3,8 +3,9 @@
 // t = step·dt [s], and the quantity that went non-finite or ran away
 // (docs/reliability.md, "Divergence"). A blow-up is one of:
 //   - the engine threw from step() (adapters throw EngineError on a
-//     non-finite state); the quantity named is the one growing fastest in
-//     the last state the engine returned;
+//     non-finite state); the quantity is the one its message names (MuJoCo:
+//     "QACC at DOF 0" is qdd1), else the entry of (q, qd) that grew the most
+//     over the last step the engine returned, else (at step 1) "state";
 //   - q_i or qd_i came back non-finite without the engine saying so;
 //   - |q_i| > runaway [rad] or |qd_i| > runaway [rad/s] ("ran away").
 // The check `blowup_missed` is 0 when a blow-up was found within `steps`
@@ -12,6 +13,7 @@
 // nothing had happened. The series stop at the last finite state, so no
 // non-finite number is ever plotted.
 #include <cmath>
+#include <regex>
 
 #include "harness/figure_spec.hpp"
 #include "harness/scenario.hpp"
@@ -30,8 +32,30 @@ struct Blowup {
   std::string detail;
 };
 
-// The entry of (q, qd) with the largest |value| relative to `runaway`, as
-// "q2" or "qd3", and that value.
+// The quantity an engine's error message names: "QACC at DOF 0" (MuJoCo's
+// warning, quoted by its adapter) is "qdd1"; "" when it names none.
+std::string named_in(const std::string& message) {
+  static const std::regex dof("(QACC|QVEL|QPOS) at DOF ([0-9]+)");
+  std::smatch m;
+  if (!std::regex_search(message, m, dof)) return "";
+  const std::string prefix = m[1] == "QACC" ? "qdd" : m[1] == "QVEL" ? "qd" : "q";
+  return prefix + std::to_string(std::stoi(m[2]) + 1);
+}
+
+// The entry of (q, qd) whose |value| grew the most from (q0, qd0), as "q2"
+// or "qd3".
+std::string fastest(const Vector& q0, const Vector& qd0, const Vector& q, const Vector& qd) {
+  std::string name = "q1";
+  double grew = -1.0;
+  for (int i = 0; i < q.size(); ++i) {
+    const double dq = std::abs(q[i]) - std::abs(q0[i]), dqd = std::abs(qd[i]) - std::abs(qd0[i]);
+    if (dq > grew) grew = dq, name = "q" + std::to_string(i + 1);
+    if (dqd > grew) grew = dqd, name = "qd" + std::to_string(i + 1);
+  }
+  return name;
+}
+
+// The entry of (q, qd) with the largest |value|, as "q2" or "qd3", and that value.
 std::pair<std::string, double> largest(const Vector& q, const Vector& qd) {
   std::string name = "q1";
   double v = 0.0;
@@ -73,6 +97,7 @@ class Divergence final : public Scenario {
       qd_max.push_back(qd.cwiseAbs().maxCoeff());
     };
     Vector q = engine->q(), qd = engine->qd();
+    Vector q_before = q, qd_before = qd;  // the state one step earlier
     record(0, q, qd);
     Blowup b;
     for (int k = 1; k <= steps_ && !b.found; ++k) {
@@ -82,10 +107,11 @@ class Divergence final : public Scenario {
       try {
         engine->step(tau);
       } catch (const EngineError& e) {
-        const auto [name, v] = largest(q, qd);
-        mark(
-            name, "engine error",
-            std::string(e.what()) + "; largest entry of the last state: " + name + " = " + caption_number(v));
+        std::string name = named_in(e.what()), why = "named by the engine";
+        if (name.empty() && k > 1)
+          name = fastest(q_before, qd_before, q, qd), why = "grew the most in the last step";
+        if (name.empty()) name = "state", why = "the engine did not say which entry";
+        mark(name, "engine error", std::string(e.what()) + "; " + name + ": " + why);
         break;
       }
       const Vector qn = engine->q(), qdn = engine->qd();
@@ -99,6 +125,7 @@ class Divergence final : public Scenario {
                "the engine returned qd" + j + " = " + std::to_string(qdn[i]) + " silently");
       }
       if (b.found) break;
+      q_before = q, qd_before = qd;
       q = qn, qd = qdn;
       record(k, q, qd);
       const auto [name, v] = largest(q, qd);
