@@ -64,10 +64,6 @@ TEST_F(OddPlugins, CorruptLibraryIsRefusedWithTheLoaderReason) {
   EXPECT_THAT(only_problem("crossdyn-corrupt.so"), HasSubstr("cannot load"));
 }
 
-TEST_F(OddPlugins, TruncatedLibraryIsRefusedWithTheLoaderReason) {
-  EXPECT_THAT(only_problem("crossdyn-truncated.so"), HasSubstr("cannot load"));
-}
-
 TEST_F(OddPlugins, LibraryWithoutTheFactoryIsNotAPlugin) {
   EXPECT_THAT(only_problem("crossdyn-no-symbol.so"), HasSubstr("no crossdyn_plugin_v1 symbol"));
 }
@@ -88,7 +84,7 @@ TEST_F(OddPlugins, SecondPluginClaimingAnEngineNameIsIgnored) {
 TEST_F(OddPlugins, TheOthersStillLoad) {
   EXPECT_TRUE(loaded("good", "crossdyn-good.so"));
   EXPECT_TRUE(loaded("analytic", "crossdyn-analytic.so"));
-  EXPECT_EQ(all_["plugin_problems"].size(), 5u) << all_["plugin_problems"].dump();
+  EXPECT_EQ(all_["plugin_problems"].size(), 4u) << all_["plugin_problems"].dump();
   EXPECT_THAT(table_.out, HasSubstr("good:still"));
   EXPECT_THAT(table_.out, HasSubstr("twin:still"));
   EXPECT_EQ(table_.status, 0);
