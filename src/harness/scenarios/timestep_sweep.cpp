@@ -1,7 +1,12 @@
 // timestep_sweep: a trajectory base run at every step of `dts`, each against
 // a reference at that step: error and speed per dt (the speed–accuracy
 // data) and the fitted convergence order against the engine's declared one
-// (docs/metrics.md, "Convergence").
+// (docs/metrics.md, "Convergence"). Speed is the real-time factor
+// (simulated seconds per wall-clock second, which a smaller dt lowers) and
+// steps per second, both from the fastest of `timing_repetitions` runs of
+// the stepping loop (each on a fresh engine), so that a point does not move
+// with one run's scheduling noise.
+#include <algorithm>
 #include <cmath>
 
 #include "harness/figure_spec.hpp"
@@ -13,22 +18,26 @@ namespace {
 
 class TimestepSweep final : public Scenario {
  public:
-  TimestepSweep(std::shared_ptr<const TrajectorySetup> setup, std::vector<double> dts)
-      : setup_(std::move(setup)), dts_(std::move(dts)) {}
+  TimestepSweep(std::shared_ptr<const TrajectorySetup> setup, std::vector<double> dts, int repetitions)
+      : setup_(std::move(setup)), dts_(std::move(dts)), repetitions_(repetitions) {}
 
   Json params(const SuiteModel& m) const override {
-    Json p{{"base", setup_->base}};
+    Json p{{"base", setup_->base}, {"timing_repetitions", repetitions_}};
     p.update(setup_->params(m, "dts", dts_));
     return p;
   }
-  Json param_units() const override { return trajectory_param_units(); }
+  Json param_units() const override {
+    Json u = trajectory_param_units();
+    u["timing_repetitions"] = "count";
+    return u;
+  }
   std::vector<double> reference_dts() const override { return dts_; }
   TrajectorySpec reference_trajectory(const SuiteModel& m, double dt) const override {
     return setup_->spec(m, dt);
   }
 
   Json run(const RunContext& ctx) const override {
-    std::vector<double> errors, speeds, drifts, ref_errors;
+    std::vector<double> errors, speeds, rtfs, drifts, ref_errors;
     std::vector<bool> resolved;
     int expected = 0;
     bool single_precision = false;
@@ -38,11 +47,19 @@ class TimestepSweep final : public Scenario {
       expected = engine->info().integrator_order;
       single_precision = engine->info().precision == "float32";
       const Reference& ref = ctx.references.at(dt);
-      const Trajectory run = run_trajectory(*engine, spec);
+      Trajectory run = run_trajectory(*engine, spec);
+      // The same run again on fresh engines, for the clock only: the fastest
+      // stepping loop is the speed (errors are those of the first run; a
+      // deterministic engine repeats them).
+      for (int r = 1; r < repetitions_; ++r) {
+        auto again = ctx.make(spec.arm, dt);
+        run.wall_seconds = std::min(run.wall_seconds, run_trajectory(*again, spec).wall_seconds);
+      }
       Json m = Json::object(), unused = Json::object();
       trajectory_metrics(*setup_, ctx.model, spec, run, ref, m, unused);
       errors.push_back(m["trajectory_max_error"]);
       speeds.push_back(m["steps_per_second"]);
+      rtfs.push_back(m["real_time_factor"]);
       drifts.push_back(m["energy_drift_max"]);
       ref_errors.push_back(ref.self_error);
     }
@@ -73,8 +90,13 @@ class TimestepSweep final : public Scenario {
     out["metrics"]["points_fitted"] = lx.size();
     out["metrics"]["finest_error"] = errors.back();
     out["metrics"]["finest_reference_error"] = ref_errors.back();
+    out["timing"] = {{"statistic", "min"},
+                     {"repetitions", repetitions_},
+                     {"clock", "std::chrono::steady_clock"},
+                     {"timed", "the stepping loop only (no recording), each repetition on a fresh engine"}};
     out["series"] = {{"dt", dts_},
                      {"error", errors},
+                     {"real_time_factor", rtfs},
                      {"steps_per_second", speeds},
                      {"energy_drift_max", drifts},
                      {"reference_error", ref_errors},
@@ -84,11 +106,15 @@ class TimestepSweep final : public Scenario {
 
   Json figures(const SuiteModel&) const override {
     Json speed = curves_figure(
-        "speed_accuracy", "speed against accuracy", "steps_per_second", "error",
-        "speed (steps per second of wall-clock time, 1/s)", "max joint-angle error over the run (rad)",
+        "speed_accuracy", "speed against accuracy", "real_time_factor", "error",
+        "real-time factor (simulated seconds per wall-clock second)",
+        "max joint-angle error over the run (rad)",
         "One point per time step of the sweep (dt = " + caption_numbers(dts_) +
-            " s); up and to the left is slow and inaccurate, down and to the right fast and accurate. Speeds "
-            "are wall-clock figures of this machine (see Reproducibility).");
+            " s): a smaller step is slower (left) and, in the asymptotic range, more accurate (down). Each "
+            "speed is the fastest of " +
+            std::to_string(repetitions_) +
+            " runs of the stepping loop, a wall-clock figure of this machine (see Reproducibility); steps "
+            "per second are in the data.");
     speed["logx"] = true;
     speed["points"] = true;
     Json conv = curves_figure(
@@ -110,6 +136,7 @@ class TimestepSweep final : public Scenario {
  private:
   std::shared_ptr<const TrajectorySetup> setup_;
   std::vector<double> dts_;
+  int repetitions_;  // runs per dt; the fastest is the speed
 };
 
 ScenarioType make_type() {
@@ -124,13 +151,15 @@ ScenarioType make_type() {
       {"convergence_order", "1", "least-squares slope of log error on log dt, asymptotic points", false},
       {"points_fitted", "count", "steps in the asymptotic range", false},
       {"finest_reference_error", "rad", "the reference's own error at the finest dt", false}};
-  t.timing_series = {"steps_per_second"};
+  t.timing_series = {"real_time_factor", "steps_per_second"};
   t.headline = "convergence_order";
   t.parse = [](ScenarioInput& in) -> std::unique_ptr<Scenario> {
     std::shared_ptr<const TrajectorySetup> setup = read_base_trajectory(in);
     const std::vector<double> dts = in.positives("dts", 2);
     for (double dt : dts) check_steps(in, *setup, dt);
-    return std::make_unique<TimestepSweep>(setup, dts);
+    // 3 by default: the spread it leaves between two runs is in docs/performance.md.
+    const int repetitions = in.count("timing_repetitions", 3);
+    return std::make_unique<TimestepSweep>(setup, dts, repetitions);
   };
   return t;
 }
