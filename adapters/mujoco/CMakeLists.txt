@@ -30,6 +30,11 @@ if(mujoco_FOUND)
       target_compile_definitions(bench_raw_mujoco PRIVATE CROSSDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
       target_link_libraries(bench_raw_mujoco PRIVATE crossdyn_core mujoco::mujoco benchmark::benchmark
                                                      crossdyn_warnings)
+      # Raw mj_step / mj_inverse against the adapter's step / inverse (bench/run_all.sh).
+      add_executable(bench_raw_step_mujoco bench_raw_step_mujoco.cpp mjcf.cpp mujoco_support.cpp)
+      target_link_libraries(bench_raw_step_mujoco PRIVATE crossdyn_core mujoco::mujoco benchmark::benchmark
+                                                          crossdyn_warnings)
+      add_dependencies(bench_raw_step_mujoco crossdyn-mujoco)
     endif()
   endif()
 else()

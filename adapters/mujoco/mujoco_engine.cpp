@@ -157,7 +157,9 @@ class MujocoEngine final : public Engine {
     trapped("mujoco: mj_step", [&] { mj_step(model_.get(), d); });
     // MuJoCo answers a non-finite state with a warning and mj_resetData:
     // never pass that off as a trajectory.
-    if (bad_count(d) != bad_before || !copy_out(d->qpos).allFinite() || !copy_out(d->qvel).allFinite())
+    // Read in place: copy_out would allocate two vectors per step (bench/run_all.sh).
+    const Eigen::Map<const Vector> qpos(d->qpos, dof()), qvel(d->qvel, dof());
+    if (bad_count(d) != bad_before || !qpos.allFinite() || !qvel.allFinite())
       throw EngineError("mujoco: the state diverged in the step from t = " + format_exact(t0) +
                         " s (MuJoCo: " + last_warning() + ")");
   }
