@@ -14,3 +14,12 @@ target_link_libraries(bench_engines PRIVATE crossdyn_core benchmark::benchmark c
 foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(bench_engines crossdyn-${adapter})
 endforeach()
+
+# Step and inverse-dynamics time against the arm size, every engine, on
+# models written by `crossdyn model` (docs/performance.md):
+#   bench/run_scaling.sh build
+add_executable(bench_engine_scaling bench_engine_scaling.cpp)
+target_link_libraries(bench_engine_scaling PRIVATE crossdyn_core benchmark::benchmark crossdyn_warnings)
+foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
+  add_dependencies(bench_engine_scaling crossdyn-${adapter})
+endforeach()

@@ -27,3 +27,18 @@ endif()
 target_compile_definitions(crossdyn-ode PRIVATE dIDEDOUBLE
                                                 CROSSDYN_ODE_PKG_VERSION="${ODE_VERSION}")
 crossdyn_adapter_summary("ode: built (ODE ${ODE_VERSION})")
+
+# Raw dWorldStep against the adapter's step (bench/run_all.sh, docs/performance.md).
+if(CROSSDYN_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_raw_step_ode bench_raw_step_ode.cpp ode_arm.cpp ode_support.cpp)
+    if(_ode_includes)
+      target_include_directories(bench_raw_step_ode SYSTEM PRIVATE ${_ode_includes})
+    endif()
+    target_compile_definitions(bench_raw_step_ode PRIVATE dIDEDOUBLE CROSSDYN_ODE_PKG_VERSION="${ODE_VERSION}")
+    target_link_libraries(bench_raw_step_ode PRIVATE crossdyn_core PkgConfig::ODE benchmark::benchmark
+                                                     crossdyn_warnings)
+    add_dependencies(bench_raw_step_ode crossdyn-ode)
+  endif()
+endif()
