@@ -102,7 +102,7 @@ gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # shards and merged, equal to the unsharded run (tests/harness/scaling_examples.sh).
 add_test(NAME Scaling.Examples
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/harness/scaling_examples.sh $<TARGET_FILE:crossdyn> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_BINARY_DIR}/scaling-examples)
+                 ${CMAKE_BINARY_DIR}/scaling-examples $<TARGET_FILE:strip_volatile>)
 set_tests_properties(Scaling.Examples PROPERTIES TIMEOUT 300)
 
 # results_match OLD NEW: two results.json measure the same, volatile fields

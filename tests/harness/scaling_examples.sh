@@ -6,12 +6,13 @@
 # per pod; the GitHub Actions matrix's shard step per matrix value; then
 # each one's merge step. Each merged results.json, volatile fields
 # stripped, must equal the unsharded run's byte for byte (cmp), and so must
-# its JUnit.
-#   usage: scaling_examples.sh CROSSDYN SOURCE_DIR WORK_DIR
+# its JUnit (wall times stripped by STRIP_VOLATILE).
+#   usage: scaling_examples.sh CROSSDYN SOURCE_DIR WORK_DIR STRIP_VOLATILE
 set -eu
 crossdyn=$(realpath "$1")
 src=$(realpath "$2")
 work=$3
+strip=$(realpath "$4")
 suite=$src/tests/harness/data/shard_sweep.yaml
 ex=$src/examples/scaling
 rm -rf "$work"
@@ -24,7 +25,9 @@ export CROSSDYN="$crossdyn" REPORT=0
 same() {  # same NAME DIR: DIR's merge equals the unsharded run
   "$crossdyn" merge "$2"/shard-*/ --strip-volatile --out "$2/strip" >/dev/null
   cmp "$2/strip/results.json" "$work/whole_strip/results.json"
-  cmp "$2/merged/junit.xml" "$work/whole/junit.xml"
+  "$strip" "$2/merged/junit.xml" >"$2/merged.stripped.xml"
+  "$strip" "$work/whole/junit.xml" >"$work/whole.stripped.xml"
+  cmp "$2/merged.stripped.xml" "$work/whole.stripped.xml"
   echo "$1: 4 shards merged, equal to the unsharded run"
 }
 

@@ -224,7 +224,7 @@ TEST_F(MissingEngine, FailsUnlessAllowed) {
       << allowed.out;
   EXPECT_THAT(allowed.out, HasSubstr("1 missing (allowed)"));
   EXPECT_THAT(slurp((dir / "j.xml").string()),
-              HasSubstr("<skipped message=\"measured -, threshold -: engine not built"));
+              HasSubstr("<skipped message=\"the run completed: engine not built"));
 }
 
 TEST_F(MissingEngine, OptionalEntryIsReportedNotFailed) {

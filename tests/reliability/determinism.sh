@@ -16,6 +16,7 @@ run() {  # run NAME JOBS
     [ $status -eq 1 ] || { cat "$work/$1.log"; exit 2; }
   }
   "$strip" "$work/$1/results.json" >"$work/$1.stripped.json"
+  "$strip" "$work/$1/junit.xml" >"$work/$1.stripped.xml"
 }
 run a 2
 run b 2
@@ -23,10 +24,10 @@ run j1 1
 status=0
 for pair in "a b" "a j1"; do
   set -- $pair
-  echo "cmp $1 $2 (results.json stripped, junit.xml as written)"
-  if ! cmp "$work/$1.stripped.json" "$work/$2.stripped.json" || ! cmp "$work/$1/junit.xml" "$work/$2/junit.xml"; then
+  echo "cmp $1 $2 (results.json and junit.xml stripped)"
+  if ! cmp "$work/$1.stripped.json" "$work/$2.stripped.json" || ! cmp "$work/$1.stripped.xml" "$work/$2.stripped.xml"; then
     diff "$work/$1.stripped.json" "$work/$2.stripped.json" | head -20 || true
-    diff "$work/$1/junit.xml" "$work/$2/junit.xml" | head -20 || true
+    diff "$work/$1.stripped.xml" "$work/$2.stripped.xml" | head -20 || true
     status=1
   fi
 done

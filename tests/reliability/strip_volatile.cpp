@@ -1,7 +1,8 @@
-// strip_volatile RESULTS.json: writes the document without its volatile
-// fields (results::strip_volatile, the one function that knows them;
-// docs/results-format.md) to standard output, one canonical dump, so two
-// runs compare with `cmp`. Exit 2 on unreadable input.
+// strip_volatile RESULTS.json | JUNIT.xml: writes the document without its
+// volatile fields (results::strip_volatile and strip_volatile_junit, the
+// one place that knows them; docs/results-format.md) to standard output,
+// results.json as one canonical dump, so two runs compare with `cmp`.
+// Exit 2 on unreadable input.
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -10,7 +11,7 @@
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::cerr << "usage: strip_volatile RESULTS.json\n";
+    std::cerr << "usage: strip_volatile RESULTS.json | JUNIT.xml\n";
     return 2;
   }
   std::ifstream in(argv[1]);
@@ -20,6 +21,10 @@ int main(int argc, char** argv) {
   }
   std::stringstream text;
   text << in.rdbuf();
+  if (text.str().rfind("<?xml", 0) == 0) {  // write_junit's first line
+    std::cout << crossdyn::results::strip_volatile_junit(text.str());
+    return 0;
+  }
   try {
     std::cout << crossdyn::results::strip_volatile(crossdyn::results::Json::parse(text.str())).dump(1)
               << "\n";
