@@ -44,6 +44,21 @@ target_include_directories(crossdyn_analytic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # extensions on). Only this library and the tests that use Quad include it.
 target_link_libraries(crossdyn_analytic PUBLIC crossdyn_interface quadmath PRIVATE Boost::headers crossdyn_warnings)
 set_target_properties(crossdyn_analytic PROPERTIES CXX_EXTENSIONS ON)
+# clang (the sanitizer and fuzzing tree) has __float128 and links GCC's
+# libquadmath, but does not search GCC's private include directory for
+# quadmath.h, and that directory's other headers break clang: give it a copy
+# of quadmath.h alone.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  file(GLOB _gcc_quadmath /usr/lib/gcc/${CMAKE_LIBRARY_ARCHITECTURE}/*/include/quadmath.h
+       /usr/lib/gcc/*/*/include/quadmath.h)
+  if(NOT _gcc_quadmath)
+    message(FATAL_ERROR "clang build: GCC's quadmath.h not found (Debian: libgcc-12-dev)")
+  endif()
+  list(GET _gcc_quadmath 0 _quadmath_h)
+  get_filename_component(_quadmath_dir ${_quadmath_h} DIRECTORY)
+  file(COPY ${_quadmath_h} ${_quadmath_dir}/quadmath_weak.h DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/quadmath-include)
+  target_include_directories(crossdyn_analytic SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/quadmath-include)
+endif()
 
 # Scenario types, one file each (src/harness/scenarios/, registered in its
 # registry.cpp): a new type's file is picked up without editing this list.
