@@ -599,6 +599,11 @@ void reproducibility(Document& doc, const Json& r, const RenderInfo& info) {
   doc.paragraph("To run the same suite again (from the repository root, with the same build):");
   doc.code(str(p, "command"));
   doc.paragraph(
+      "To check that a run repeats, run it again into another directory (any --jobs), strip both with "
+      "'crossdyn merge DIR --strip-volatile --out DIR.stripped' and compare the two results.json with cmp: "
+      "it "
+      "prints nothing (docs/reliability.md, \"Determinism\").");
+  doc.paragraph(
       "Each plot's data is a CSV in data/ and its gnuplot script in plots/; 'gnuplot plots/NAME.gp', run in "
       "the "
       "report directory, redraws it.");

@@ -31,7 +31,7 @@ td[title] { cursor: help; }
 figure { margin: 1.2em 0 2em; }
 figure img { max-width: 100%; height: auto; border: 1px solid #d0d7de; }
 .panels { display: flex; flex-wrap: wrap; gap: 8px; }
-.panels img { max-width: calc(50% - 8px); }
+.panels img { max-width: calc(33.3% - 8px); }
 td a { color: inherit; text-decoration: none; display: block; }
 td a:hover { text-decoration: underline; }
 table.matrix { font-size: 0.78em; }

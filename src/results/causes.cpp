@@ -74,7 +74,11 @@ std::vector<Cause> likely_causes(const Json& r) {
   std::set<std::pair<std::string, std::string>> failing;
   for (const Json& c : r["checks"])
     if (s_of(c, "status") == "fail") failing.insert({s_of(c, "engine"), s_of(c, "model")});
-  for (const auto& [engine, model] : failing) {
+  for (const auto& pair : failing) {
+    // Named copies, not a structured binding: clang 14 (the sanitizer tree)
+    // cannot capture a binding in the lambda below.
+    const std::string& engine = pair.first;
+    const std::string& model = pair.second;
     View v{r, engine, model};
     for (const Json& e : r["engines"])
       if (s_of(e, "label") == engine)
