@@ -3,12 +3,13 @@
 # installs missing Debian packages, configures with -Werror, checks
 # formatting against .clang-format, builds, runs ctest.
 #   ./scripts/test.sh              the normal pass (build tree: build-test/)
-#   ./scripts/test.sh --sanitize   also: every test under ASan + UBSan (clang, build-asan/)
-#   ./scripts/test.sh --fuzz       also: the libFuzzer targets (same tree), 60 s each
-#   ./scripts/test.sh --ci         all three: what .ci/run calls (docs/reliability.md)
+#   ./scripts/test.sh --sanitize   also: every test under ASan + UBSan (GCC, build-asan/)
+#   ./scripts/test.sh --fuzz       also: the libFuzzer targets (clang, build-fuzz/), 60 s each
+#   ./scripts/test.sh --ci         all three (not yet what .ci/run calls: docs/reliability.md)
 #   ./scripts/test.sh --only-sanitize / --only-fuzz   that pass alone, no normal pass
 # Environment: CROSSDYN_BUILD_DIR (build-test), CROSSDYN_ASAN_BUILD_DIR
-# (build-asan), CROSSDYN_FUZZ_SECONDS (60, per target).
+# (build-asan), CROSSDYN_FUZZ_BUILD_DIR (build-fuzz), CROSSDYN_FUZZ_SECONDS
+# (60, per target).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -46,18 +47,12 @@ if [ $normal -eq 1 ]; then
   (cd "$build" && ctest --output-on-failure -j"$jobs" --timeout 600)
 fi
 
-# The sanitizer and the fuzz passes share one clang tree (build-asan/):
-# everything built with ASan + UBSan and libFuzzer's coverage hooks
-# (cmake/CrossdynSanitize.cmake), so the tests run under the sanitizers and
-# the fuzzers link against the same objects; one build instead of two.
+# The sanitizer pass builds with the default compiler (GCC 12) in its own
+# tree; the fuzzers need clang's libFuzzer and get a clang tree of their
+# own, with only the fuzz targets and the plugin they load built
+# (docs/reliability.md, "Sanitizers").
 asan=${CROSSDYN_ASAN_BUILD_DIR:-build-asan}
-if [ $sanitize -eq 1 ] || [ $fuzz -eq 1 ]; then
-  stamp "configure $asan: clang, -fsanitize=address,undefined, libFuzzer"
-  mkdir -p "$asan"
-  CC=clang CXX=clang++ cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_SANITIZE=ON \
-    -DCROSSDYN_FUZZ=ON -DCROSSDYN_BUILD_TESTS=ON -DCROSSDYN_BUILD_BENCHMARKS=OFF >"$asan/configure.log" 2>&1 ||
-    { cat "$asan/configure.log"; exit 1; }
-fi
+fz=${CROSSDYN_FUZZ_BUILD_DIR:-build-fuzz}
 
 if [ $sanitize -eq 1 ]; then
   # Every test under ASan + UBSan except (docs/reliability.md, "Sanitizers"):
@@ -65,7 +60,10 @@ if [ $sanitize -eq 1 ]; then
   #    as a separate CMake project without the sanitizers; it tests packaging,
   #    which the normal pass covers, and would add a second build to the pass;
   #  - the benchmarks (not built: timing under ASan measures ASan).
-  stamp "build with the sanitizers ($asan, -j$jobs)"
+  stamp "configure and build with -fsanitize=address,undefined ($asan, -j$jobs)"
+  mkdir -p "$asan"
+  cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_SANITIZE=ON \
+    -DCROSSDYN_BUILD_BENCHMARKS=OFF >"$asan/configure.log" 2>&1 || { cat "$asan/configure.log"; exit 1; }
   cmake --build "$asan" -j"$jobs"
   stamp "tests under the sanitizers"
   supp=$PWD/tests/reliability/sanitizers
@@ -82,29 +80,33 @@ fi
 
 if [ $fuzz -eq 1 ]; then
   seconds=${CROSSDYN_FUZZ_SECONDS:-60}
-  targets=$(cut -d' ' -f1 "$asan/fuzz-targets.txt")
-  stamp "build the fuzz targets ($asan)"
+  stamp "configure $fz: clang, -fsanitize=address,undefined, libFuzzer"
+  mkdir -p "$fz"
+  CC=clang CXX=clang++ cmake -S . -B "$fz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_FUZZ=ON \
+    -DCROSSDYN_BUILD_BENCHMARKS=OFF >"$fz/configure.log" 2>&1 || { cat "$fz/configure.log"; exit 1; }
+  targets=$(cut -d' ' -f1 "$fz/fuzz-targets.txt")
+  stamp "build the fuzz targets ($fz)"
   # crossdyn-analytic: the suite loader checks engine ids against the plugins found.
-  cmake --build "$asan" -j"$jobs" --target $(printf 'fuzz_%s ' $targets) crossdyn-analytic
+  cmake --build "$fz" -j"$jobs" --target $(printf 'fuzz_%s ' $targets) crossdyn-analytic
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   while read -r target seeds; do
     stamp "fuzz_$target for $seconds s"
-    corpus="$asan/fuzz/corpus/$target"
-    crashes="$asan/fuzz/crashes/$target"
+    corpus="$fz/fuzz/corpus/$target"
+    crashes="$fz/fuzz/crashes/$target"
     mkdir -p "$corpus" "$crashes"
     # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: over
     # 2 GB is a memory blow-up; both are findings, as are crashes, leaks and
     # uncaught exceptions (an abort).
-    "$asan/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+    "$fz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
       -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" $seeds </dev/null \
-      >"$asan/fuzz/$target.log" 2>&1 || {
-      tail -60 "$asan/fuzz/$target.log"
+      >"$fz/fuzz/$target.log" 2>&1 || {
+      tail -60 "$fz/fuzz/$target.log"
       echo "test.sh: fuzz_$target found a crash, leak, hang or uncaught exception: input in $crashes/;" \
         "fix it, then add the input to tests/fuzz/regressions/$target/" >&2
       exit 1
     }
-    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$asan/fuzz/$target.log" | sed "s/^/fuzz_$target: /" >&2
-  done <"$asan/fuzz-targets.txt"
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$fz/fuzz/$target.log" | sed "s/^/fuzz_$target: /" >&2
+  done <"$fz/fuzz-targets.txt"
 fi
 stamp "all passes green"
