@@ -5,7 +5,7 @@
 #   ./scripts/test.sh              the normal pass (build tree: build-test/)
 #   ./scripts/test.sh --sanitize   also: every test under ASan + UBSan (GCC, build-asan/)
 #   ./scripts/test.sh --fuzz       also: the libFuzzer targets (clang, build-fuzz/), 60 s each
-#   ./scripts/test.sh --ci         all three (not yet what .ci/run calls: docs/reliability.md)
+#   ./scripts/test.sh --ci         all three (docs/reliability.md)
 #   ./scripts/test.sh --only-sanitize / --only-fuzz   that pass alone, no normal pass
 # Environment: CROSSDYN_BUILD_DIR (build-test), CROSSDYN_ASAN_BUILD_DIR
 # (build-asan), CROSSDYN_FUZZ_BUILD_DIR (build-fuzz), CROSSDYN_FUZZ_SECONDS
@@ -98,7 +98,9 @@ if [ $fuzz -eq 1 ]; then
     # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: over
     # 2 GB is a memory blow-up; both are findings, as are crashes, leaks and
     # uncaught exceptions (an abort).
-    "$fz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+    # -seed=1: every run explores the same sequence of inputs, so a CI run
+    # repeats what was run before it landed (up to the executions that fit).
+    "$fz/fuzz_$target" -seed=1 -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
       -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" $seeds </dev/null \
       >"$fz/fuzz/$target.log" 2>&1 || {
       tail -60 "$fz/fuzz/$target.log"
