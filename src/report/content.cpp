@@ -52,14 +52,6 @@ std::vector<std::string> model_names(const Json& r) {
   return out;
 }
 
-Mark mark_of(const std::string& status) {
-  if (status == "pass") return Mark::pass;
-  if (status == "fail") return Mark::fail;
-  if (status == "skip" || status == "missing") return Mark::skip;
-  if (status == "unresolved") return Mark::unresolved;
-  return Mark::none;
-}
-
 // ---- summary ----------------------------------------------------------------
 
 std::string check_line(const Json& c, bool several) {

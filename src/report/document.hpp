@@ -12,6 +12,16 @@ namespace crossdyn::report {
 // How a table cell is highlighted.
 enum class Mark { none, pass, fail, skip, unresolved, na, overridden };
 
+// The mark of a check's status in results.json ("pass", "fail", "skip",
+// "missing", "unresolved"); none for anything else.
+inline Mark mark_of(const std::string& status) {
+  if (status == "pass") return Mark::pass;
+  if (status == "fail") return Mark::fail;
+  if (status == "skip" || status == "missing") return Mark::skip;
+  if (status == "unresolved") return Mark::unresolved;
+  return Mark::none;
+}
+
 struct Cell {
   Cell(std::string text_ = "", Mark mark_ = Mark::none, std::string note_ = "", std::string link_ = "")
       : text(std::move(text_)), mark(mark_), note(std::move(note_)), link(std::move(link_)) {}

@@ -32,14 +32,6 @@ double closeness(const Json& c) {
   return std::fabs(m.get<double>()) / t.get<double>();
 }
 
-Mark mark_of(const std::string& status) {
-  if (status == "pass") return Mark::pass;
-  if (status == "fail") return Mark::fail;
-  if (status == "skip" || status == "missing") return Mark::skip;
-  if (status == "unresolved") return Mark::unresolved;
-  return Mark::none;
-}
-
 }  // namespace
 
 std::string scenario_heading(const Json& r, const Json& sc) {

@@ -269,3 +269,20 @@ TEST(ReportInput, NeitherSuiteNorResultsExits2) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--results"), std::string::npos) << r.err;
 }
+
+namespace crossdyn::report {
+namespace {
+
+// The verdict matrix and every check table colour a cell by mark_of: a
+// failed check drawn as passed would turn the report's answer around.
+TEST(ReportMarks, EachStatusHasItsMark) {
+  EXPECT_EQ(mark_of("pass"), Mark::pass);
+  EXPECT_EQ(mark_of("fail"), Mark::fail);
+  EXPECT_EQ(mark_of("skip"), Mark::skip);
+  EXPECT_EQ(mark_of("missing"), Mark::skip);
+  EXPECT_EQ(mark_of("unresolved"), Mark::unresolved);
+  EXPECT_EQ(mark_of("anything else"), Mark::none);
+}
+
+}  // namespace
+}  // namespace crossdyn::report
