@@ -70,6 +70,7 @@ add_library(crossdyn_core STATIC
   io/files.cpp
   io/interrupt.cpp
   engine/registry.cpp
+  engine/elf_check.cpp
   results/engine_json.cpp
   results/document.cpp
   results/junit.cpp

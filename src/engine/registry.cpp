@@ -1,5 +1,7 @@
 #include "engine/registry.hpp"
 
+#include "engine/elf_check.hpp"
+
 #include <dlfcn.h>
 #include <unistd.h>
 
@@ -60,6 +62,9 @@ void Registry::scan(const std::string& dir) {
 }
 
 const Plugin* open_plugin(const std::string& path) {
+  // Before dlopen: a library cut short faults inside the loader (SIGBUS),
+  // which no error return would report (elf_check.hpp).
+  if (const auto why = elf_incomplete(path)) throw InputError(path + ": cannot load: " + *why);
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw InputError(path + ": cannot load: " + dlerror());
   auto factory = reinterpret_cast<crossdyn_plugin_fn>(dlsym(handle, CROSSDYN_PLUGIN_SYMBOL));

@@ -23,9 +23,11 @@ struct EngineId {
   std::string str() const { return variant.empty() ? name : name + ":" + variant; }
 };
 
-// Opens one plugin file: dlopen(RTLD_NOW | RTLD_LOCAL), the factory symbol,
-// the ABI check. Throws InputError with a one-line reason ("cannot load",
-// "no crossdyn_plugin_v1 symbol", "plugin ABI N, crossdyn expects M").
+// Opens one plugin file: the ELF completeness check (elf_check.hpp),
+// dlopen(RTLD_NOW | RTLD_LOCAL), the factory symbol, the ABI check. Throws
+// InputError with a one-line reason ("cannot load: truncated: ...",
+// "cannot load", "no crossdyn_plugin_v1 symbol", "plugin ABI N, crossdyn
+// expects M").
 const Plugin* open_plugin(const std::string& path);
 
 struct LoadedEngine {

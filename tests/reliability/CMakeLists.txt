@@ -27,9 +27,15 @@ foreach(spec good:good:good twin-a:twin:twin twin-b:twin:twin other-abi:other_ab
                                                         CXX_VISIBILITY_PRESET hidden)
   list(APPEND _odd_plugins crossdyn-odd-${file})
 endforeach()
-# Not here: a real plugin cut after 4 kB makes dlopen raise SIGBUS and
-# `crossdyn engines` dies (measured 2026-12-14; registry.cpp does not
-# contain it yet, docs/reliability.md, "Plugins").
+# A real plugin cut after its first 4 kB: a valid ELF header whose segments
+# lie past the end of the file. dlopen faulted on it with SIGBUS and
+# `crossdyn engines` died with status 135 (measured 2026-12-14), until the
+# registry checked the headers first (src/engine/elf_check.hpp).
+add_custom_command(TARGET crossdyn-odd-good POST_BUILD
+                   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:crossdyn-odd-good>
+                           ${CROSSDYN_ODD_PLUGIN_DIR}/crossdyn-truncated.so
+                   COMMAND truncate -s 4096 ${CROSSDYN_ODD_PLUGIN_DIR}/crossdyn-truncated.so
+                   VERBATIM)
 # Not an ELF file at all: text where the ELF header should be.
 file(WRITE ${CROSSDYN_ODD_PLUGIN_DIR}/crossdyn-corrupt.so "ELF? no: this text is not a shared library\n")
 

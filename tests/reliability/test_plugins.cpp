@@ -1,5 +1,5 @@
 // Plugins that are wrong in one way each (tests/reliability/odd_plugin.cpp,
-// CMake's corrupt .so), in one directory beside a good one: `crossdyn
+// CMake's corrupt and truncated .so), in one directory beside a good one: `crossdyn
 // engines` gives each its one-line reason and still loads the rest (the
 // in-tree engines, `good`, and the first `twin`).
 #include <gmock/gmock.h>
@@ -26,11 +26,18 @@ std::vector<std::string> problems_of(const nlohmann::json& all, const std::strin
 
 class OddPlugins : public ::testing::Test {
  protected:
+  // Both runs once for the suite. Their status is checked in each test's
+  // SetUp, not here: a failed assertion in SetUpTestSuite makes gtest skip
+  // the tests, and ctest counts a skip as no failure (a crossdyn dying of
+  // SIGBUS passed that way once).
   static void SetUpTestSuite() {
-    const auto r = run_crossdyn_env("engines --json");
-    ASSERT_EQ(r.status, 0) << r.err;
-    all_ = nlohmann::json::parse(r.out);
+    json_ = run_crossdyn_env("engines --json");
     table_ = run_crossdyn_env("engines");
+    if (json_.status == 0) all_ = nlohmann::json::parse(json_.out);
+  }
+  void SetUp() override {
+    ASSERT_EQ(json_.status, 0) << "crossdyn engines --json: " << json_.err;
+    ASSERT_EQ(table_.status, 0) << "crossdyn engines: " << table_.err;
   }
   static crossdyn::testing::CommandResult run_crossdyn_env(const std::string& args) {
     // run_crossdyn puts the executable first; the variable goes through env.
@@ -39,8 +46,8 @@ class OddPlugins : public ::testing::Test {
     ::unsetenv("CROSSDYN_PLUGIN_PATH");
     return r;
   }
+  static crossdyn::testing::CommandResult json_, table_;
   static nlohmann::json all_;
-  static crossdyn::testing::CommandResult table_;
 
   // The one problem of `file`, also printed by the plain table on stderr.
   static std::string only_problem(const std::string& file) {
@@ -57,11 +64,19 @@ class OddPlugins : public ::testing::Test {
     return false;
   }
 };
+crossdyn::testing::CommandResult OddPlugins::json_, OddPlugins::table_;
 nlohmann::json OddPlugins::all_;
-crossdyn::testing::CommandResult OddPlugins::table_;
 
 TEST_F(OddPlugins, CorruptLibraryIsRefusedWithTheLoaderReason) {
   EXPECT_THAT(only_problem("crossdyn-corrupt.so"), HasSubstr("cannot load"));
+}
+
+// A real plugin cut after 4 kB faulted inside dlopen (SIGBUS, status 135)
+// before the registry checked the ELF headers (src/engine/elf_check.hpp).
+TEST_F(OddPlugins, TruncatedLibraryIsRefusedBeforeTheLoaderTouchesIt) {
+  const std::string why = only_problem("crossdyn-truncated.so");
+  EXPECT_THAT(why, HasSubstr("cannot load: truncated: the file has 4096 bytes but loadable segment"));
+  EXPECT_EQ(table_.status, 0) << "the registry survives it";
 }
 
 TEST_F(OddPlugins, LibraryWithoutTheFactoryIsNotAPlugin) {
@@ -84,7 +99,7 @@ TEST_F(OddPlugins, SecondPluginClaimingAnEngineNameIsIgnored) {
 TEST_F(OddPlugins, TheOthersStillLoad) {
   EXPECT_TRUE(loaded("good", "crossdyn-good.so"));
   EXPECT_TRUE(loaded("analytic", "crossdyn-analytic.so"));
-  EXPECT_EQ(all_["plugin_problems"].size(), 4u) << all_["plugin_problems"].dump();
+  EXPECT_EQ(all_["plugin_problems"].size(), 5u) << all_["plugin_problems"].dump();
   EXPECT_THAT(table_.out, HasSubstr("good:still"));
   EXPECT_THAT(table_.out, HasSubstr("twin:still"));
   EXPECT_EQ(table_.status, 0);
