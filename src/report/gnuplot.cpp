@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/interrupt.hpp"
+
 namespace crossdyn::report {
 namespace {
 
@@ -28,9 +30,17 @@ Outcome run(const std::vector<std::string>& args, const std::string& dir) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  const pid_t pid = ::fork();
+  pid_t pid = 0;
+  {
+    // Registered before a signal can arrive, so SIGINT/SIGTERM kill this
+    // gnuplot too (io/interrupt.hpp) instead of leaving it drawing.
+    io::InterruptGuard guard;
+    pid = ::fork();
+    if (pid > 0) io::register_child(pid);
+  }
   if (pid < 0) throw std::runtime_error(std::string("cannot start gnuplot: ") + std::strerror(errno));
   if (pid == 0) {
+    io::reset_interrupt_in_child();
     const int devnull = ::open("/dev/null", O_RDONLY);
     if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
     ::dup2(fds[1], STDOUT_FILENO);
@@ -58,6 +68,7 @@ Outcome run(const std::vector<std::string>& args, const std::string& dir) {
   int raw = 0;
   while (::waitpid(pid, &raw, 0) < 0 && errno == EINTR) {
   }
+  io::unregister_child(pid);
   o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
   return o;
 }

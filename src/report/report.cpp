@@ -6,6 +6,7 @@
 
 #include "crossdyn/engine.hpp"
 #include "io/files.hpp"
+#include "io/interrupt.hpp"
 #include "report/gnuplot.hpp"
 #include "results/document.hpp"
 
@@ -104,13 +105,18 @@ void write_report(const Json& results, const std::string& dir, const RenderInfo&
       for (const Plot& p : f.plots) {
         io::write_file_atomic(dir + "/" + script_path(p), gnuplot_script(p));
         const fs::path image = fs::path(dir) / image_path(p);
+        // While gnuplot draws it, the image is a temporary file: a signal
+        // removes it with gnuplot killed (io/interrupt.hpp).
+        io::register_temp_file(image.string());
         try {
           run_gnuplot(gnuplot, dir, script_path(p));
         } catch (...) {
+          io::unregister_temp_file(image.string());
           std::error_code ec;
           fs::remove(image, ec);  // no half-drawn plot left behind
           throw;
         }
+        io::unregister_temp_file(image.string());
         std::error_code ec;
         if (!fs::exists(image, ec) || fs::file_size(image, ec) == 0)
           throw std::runtime_error("gnuplot wrote no image for " + dir + "/" + script_path(p));

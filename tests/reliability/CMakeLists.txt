@@ -59,7 +59,8 @@ add_test(NAME Reliability.Determinism
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/determinism.yaml ${CMAKE_CURRENT_BINARY_DIR}/determinism)
 add_test(NAME Reliability.Interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:crossdyn> ${CMAKE_BINARY_DIR}/test-plugins
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data/hang.yaml ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/hang.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/quick.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
 set_tests_properties(Reliability.Determinism Reliability.Interrupt PROPERTIES TIMEOUT 300 LABELS reliability)
 # Every engine's blow-up detected and located (suites/divergence.yaml); an
 # engine this build lacks is reported missing, not failed.
