@@ -7,12 +7,20 @@
 #
 # CROSSDYN_FUZZ=ON (clang only): everything also gets libFuzzer's coverage
 # hooks (-fsanitize=fuzzer-no-link, harmless to ordinary programs), and
-# tests/fuzz/ links one fuzzer per parser. scripts/test.sh --sanitize and
-# --fuzz share one such tree (build-asan/, both options on).
+# tests/fuzz/ links one fuzzer per parser. scripts/test.sh --sanitize
+# builds a GCC tree with CROSSDYN_SANITIZE (build-asan/), --fuzz a clang
+# tree with CROSSDYN_FUZZ (build-fuzz/).
 option(CROSSDYN_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(CROSSDYN_FUZZ "Build the libFuzzer targets (clang) in tests/fuzz/" OFF)
 
 if(CROSSDYN_SANITIZE OR CROSSDYN_FUZZ)
+  # -O1 -g1 after the build type's flags (the last -O wins): instrumented
+  # -O2 -g compiled twice as slowly as the normal build (adapters/dart/
+  # dart_engine.cpp: 22.1 s CPU against 12.1 s uninstrumented; 11.4 s at
+  # -O1 -g1, measured 2026-12-15), which made the sanitizer pass the longest
+  # part of CI. -O1 is what ASan's documentation recommends; -g1 keeps the
+  # line tables a finding's stack trace needs.
+  add_compile_options(-O1 -g1)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
