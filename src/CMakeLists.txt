@@ -110,6 +110,7 @@ add_library(crossdyn_report STATIC
   report/plots.cpp
   report/gnuplot.cpp
   report/figures.cpp
+  report/animation.cpp
   report/values.cpp
   report/overview.cpp
   report/content.cpp

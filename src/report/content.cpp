@@ -527,6 +527,8 @@ void scenario_section(Document& doc, const Json& r, const Json& sc, const Scenar
       }
       doc.figure(f.figure);
     }
+  if (figures)
+    for (const auto& [animation, svg] : figures->animations) doc.figure(animation);
 }
 
 void model_section(Document& doc, const Json& r, const Json& m, const std::vector<ScenarioFigures>& figures) {

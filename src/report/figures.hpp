@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "report/document.hpp"
 #include "report/format.hpp"
 #include "report/plots.hpp"
 
@@ -21,6 +22,8 @@ struct DataFile {
 struct ScenarioFigures {
   std::vector<Plot> plots;
   std::vector<DataFile> data;
+  // Arm-motion animations (animation.hpp): the figure and its SVG text.
+  std::vector<std::pair<Figure, std::string>> animations;
 };
 
 // File stems already taken, so that two names that sanitize alike stay apart.

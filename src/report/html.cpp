@@ -123,11 +123,17 @@ std::string render_html(const Document& doc, const std::string& dir) {
         for (const std::string& image : f.images)
           o << "<img alt=\"" << html_escape(f.title) << "\" src=\"data:image/svg+xml;base64,"
             << base64(read_file(dir + "/" + image)) << "\">\n";
-        o << (f.images.size() > 1 ? "</div>\n" : "") << "<figcaption>" << html_escape(f.caption) << " Data:";
-        for (const std::string& d : f.data) o << " <code>" << html_escape(d) << "</code>";
-        o << "; " << (f.scripts.size() > 1 ? "scripts" : "script") << ":";
-        for (const std::string& sc : f.scripts) o << " <code>" << html_escape(sc) << "</code>";
-        o << " (beside this report).</figcaption>\n</figure>\n";
+        o << (f.images.size() > 1 ? "</div>\n" : "") << "<figcaption>" << html_escape(f.caption);
+        if (!f.data.empty() || !f.scripts.empty()) {  // an animation has neither (animation.hpp)
+          o << " Data:";
+          for (const std::string& d : f.data) o << " <code>" << html_escape(d) << "</code>";
+          o << "; " << (f.scripts.size() > 1 ? "scripts" : "script") << ":";
+          for (const std::string& sc : f.scripts) o << " <code>" << html_escape(sc) << "</code>";
+          o << " (beside this report).";
+        } else {
+          for (const std::string& image : f.images) o << " File: <code>" << html_escape(image) << "</code>.";
+        }
+        o << "</figcaption>\n</figure>\n";
         break;
       }
     }

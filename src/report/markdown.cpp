@@ -95,11 +95,18 @@ std::string render_markdown(const Document& doc) {
       case Block::Kind::figure: {
         const Figure& f = b.figure;
         for (const std::string& image : f.images) o << "![" << md_escape(f.title) << "](" << image << ")\n";
-        o << "\n" << md_escape(f.caption) << " Data:";
-        for (const std::string& d : f.data) o << " [" << md_escape(d) << "](" << d << ")";
-        o << "; " << (f.scripts.size() > 1 ? "scripts" : "script") << ":";
-        for (const std::string& sc : f.scripts) o << " [" << md_escape(sc) << "](" << sc << ")";
-        o << ".\n\n";
+        o << "\n" << md_escape(f.caption);
+        if (!f.data.empty() || !f.scripts.empty()) {  // an animation has neither (animation.hpp)
+          o << " Data:";
+          for (const std::string& d : f.data) o << " [" << md_escape(d) << "](" << d << ")";
+          o << "; " << (f.scripts.size() > 1 ? "scripts" : "script") << ":";
+          for (const std::string& sc : f.scripts) o << " [" << md_escape(sc) << "](" << sc << ")";
+          o << ".";
+        } else {
+          for (const std::string& image : f.images)
+            o << " File: [" << md_escape(image) << "](" << image << ").";
+        }
+        o << "\n\n";
         break;
       }
     }

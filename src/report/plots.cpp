@@ -38,6 +38,8 @@ std::string y_expr(const Curve& c, bool logy) {
 
 }  // namespace
 
+std::string palette_colour(int c) { return c < 0 ? "#999999" : kColors[c % kNumColors]; }
+
 std::string script_path(const Plot& p) { return "plots/" + p.name + ".gp"; }
 std::string image_path(const Plot& p) { return "plots/" + p.name + ".svg"; }
 

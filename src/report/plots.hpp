@@ -62,6 +62,9 @@ struct Plot {
   Bars bars;  // used when bars.columns is not empty (then curves are ignored)
 };
 
+// The plots' colour `c` (Curve::color) as "#rrggbb"; grey for c < 0.
+std::string palette_colour(int c);
+
 std::string script_path(const Plot& p);  // plots/NAME.gp
 std::string image_path(const Plot& p);   // plots/NAME.svg
 std::string gnuplot_script(const Plot& p);

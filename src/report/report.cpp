@@ -6,6 +6,7 @@
 
 #include "crossdyn/engine.hpp"
 #include "io/files.hpp"
+#include "report/animation.hpp"
 #include "report/gnuplot.hpp"
 #include "results/document.hpp"
 
@@ -96,11 +97,16 @@ void write_report(const Json& results, const std::string& dir, const RenderInfo&
     for (const Json& sc : results["scenarios"]) {
       const std::string label = scenario_label(results, sc);
       figures.push_back(scenario_figures(sc, label, file_stem(label), groups, names));
+      if (const auto motion = arm_animation(results, sc, label, groups))
+        figures.back().animations.emplace_back(
+            animation_figure(*motion, "plots/" + names.unique(file_stem(label) + "__arm_motion") + ".svg"),
+            animation_svg(*motion));
     }
     fs::create_directories(fs::path(dir));
     remove_old_outputs(dir);
     for (const ScenarioFigures& f : figures) {
       for (const DataFile& d : f.data) io::write_file_atomic(dir + "/" + d.path, d.text);
+      for (const auto& [fig, svg] : f.animations) io::write_file_atomic(dir + "/" + fig.images.front(), svg);
       for (const Plot& p : f.plots) {
         io::write_file_atomic(dir + "/" + script_path(p), gnuplot_script(p));
         const fs::path image = fs::path(dir) / image_path(p);
