@@ -27,7 +27,7 @@ namespace crossdyn::report {
 // At most this many frames per animation (the first and last sample always
 // among them): 2 s at 0.01 s (201 samples) becomes 51 frames, a keyframe
 // every 0.04 s, which SMIL interpolates linearly. Measured on
-// suites/ci.yaml (docs/reports.md, "Arm motion"): this keeps a spatial
+// suites/ci.yaml (docs/results-format.md, "Arm motion"): this keeps a spatial
 // arm's file with 18 arms in two views under 100 kB.
 constexpr std::size_t kMaxAnimationFrames = 60;
 

@@ -131,6 +131,21 @@ TEST_F(HostileInput, ReportRendersNamesInertAndWritesOnlyUnderOut) {
   for (const auto& e : fs::directory_iterator(work.parent_path()))
     EXPECT_THAT(e.path().filename().string(), ::testing::Not(::testing::StartsWith("escape"))) << e.path();
 
+  // Arm animations (plots/*__arm_motion.svg, drawn when the results record
+  // q1..qN): the scenario and engine names are escaped text there too.
+  int animations = 0;
+  for (const auto& e : fs::directory_iterator(out / "plots")) {
+    if (!e.path().filename().string().ends_with("__arm_motion.svg")) continue;
+    ++animations;
+    const std::string svg = slurp(e.path().string());
+    std::string svg_lower = svg;
+    std::transform(svg_lower.begin(), svg_lower.end(), svg_lower.begin(), ::tolower);
+    EXPECT_EQ(svg_lower.find("<script"), std::string::npos) << e.path();
+    EXPECT_EQ(svg_lower.find("<img"), std::string::npos) << e.path();
+    EXPECT_THAT(svg, ::testing::HasSubstr("engine &lt;script&gt;alert(1)&lt;/script&gt;")) << e.path();
+  }
+  EXPECT_LE(animations, 1) << "one trajectory entry";
+
   // Plot scripts: a name's newline never starts a line of its own (a
   // gnuplot command: system("...") would run), and every label is one
   // single-quoted literal ('' is a quote inside one), so quotes balance.

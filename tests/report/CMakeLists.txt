@@ -9,7 +9,7 @@ target_link_libraries(report_tests PRIVATE crossdyn_report GTest::gtest_main cro
 add_dependencies(report_tests crossdyn)
 gtest_discover_tests(report_tests TEST_PREFIX "report." DISCOVERY_TIMEOUT 30)
 
-add_executable(report_unit_tests test_values.cpp)
+add_executable(report_unit_tests test_values.cpp test_animation.cpp)
 target_include_directories(report_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(report_unit_tests PRIVATE crossdyn_report GTest::gtest_main crossdyn_warnings)
 gtest_discover_tests(report_unit_tests TEST_PREFIX "report." DISCOVERY_TIMEOUT 30)
