@@ -131,13 +131,15 @@ TEST_F(HostileInput, ReportRendersNamesInertAndWritesOnlyUnderOut) {
   for (const auto& e : fs::directory_iterator(work.parent_path()))
     EXPECT_THAT(e.path().filename().string(), ::testing::Not(::testing::StartsWith("escape"))) << e.path();
 
-  // Arm animations (plots/*__arm_motion.svg, drawn when the results record
-  // q1..qN): the scenario and engine names are escaped text there too.
+  // Arm animations (the SVGs with animated points, drawn when the results
+  // record q1..qN; a long name's file stem is cut and hashed, so they are
+  // told by content): the scenario and engine names are escaped text there too.
   int animations = 0;
   for (const auto& e : fs::directory_iterator(out / "plots")) {
-    if (!e.path().filename().string().ends_with("__arm_motion.svg")) continue;
-    ++animations;
+    if (e.path().extension() != ".svg") continue;
     const std::string svg = slurp(e.path().string());
+    if (svg.find("<animate attributeName=\"points\"") == std::string::npos) continue;
+    ++animations;
     std::string svg_lower = svg;
     std::transform(svg_lower.begin(), svg_lower.end(), svg_lower.begin(), ::tolower);
     EXPECT_EQ(svg_lower.find("<script"), std::string::npos) << e.path();
