@@ -392,15 +392,23 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
               {"figures", s.scenario->figures(m)}};
       if (!s.type->table.is_null()) sj["table"] = s.type->table;
       Json references = Json::array();
-      for (const auto& [dt, r] : references_of(s.name, model).by_dt)
-        references.push_back({{"dt", dt},
-                              {"engine", reference_engine_name(r)},
-                              {"precision", r.precision},
-                              {"tolerance", r.tolerance},
-                              {"check_precision", r.check_precision},
-                              {"self_error", r.self_error},
-                              {"self_tip_error", r.self_tip_error},
-                              {"t", r.trajectory.t}});
+      for (const auto& [dt, r] : references_of(s.name, model).by_dt) {
+        Json ref{{"dt", dt},
+                 {"engine", reference_engine_name(r)},
+                 {"precision", r.precision},
+                 {"tolerance", r.tolerance},
+                 {"check_precision", r.check_precision},
+                 {"self_error", r.self_error},
+                 {"self_tip_error", r.self_tip_error},
+                 {"t", r.trajectory.t}};
+        // The reference's joint angles q1..qN [rad] at t, for the report's arm animation.
+        for (int j = 0; j < m.arm.dof(); ++j) {
+          std::vector<double> qj(r.trajectory.q.size());
+          for (std::size_t k = 0; k < qj.size(); ++k) qj[k] = r.trajectory.q[k][j];
+          ref["q" + std::to_string(j + 1)] = qj;
+        }
+        references.push_back(std::move(ref));
+      }
       if (!references.empty()) sj["references"] = references;
       sj["runs"] = Json::array();
       for (const Slot& slot : slots) {

@@ -141,6 +141,12 @@ void trajectory_metrics(const TrajectorySetup& setup, const SuiteModel& m, const
   metrics["tip_max_error"] = max_of(tip);
   metrics["reference_tip_error"] = ref.self_tip_error;
   series["tip_error"] = tip;
+  // The joint angles themselves [rad], q1..qN, for the report's arm animation.
+  for (int j = 0; j < spec.arm.dof(); ++j) {
+    std::vector<double> qj(run.q.size());
+    for (std::size_t k = 0; k < qj.size(); ++k) qj[k] = run.q[k][j];
+    series["q" + std::to_string(j + 1)] = qj;
+  }
   const double wall = std::max(run.wall_seconds, 1e-9);
   metrics["steps_per_second"] = static_cast<double>(run.steps) / wall;
   metrics["real_time_factor"] = spec.duration / wall;
