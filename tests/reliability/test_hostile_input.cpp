@@ -146,7 +146,7 @@ TEST_F(HostileInput, ReportRendersNamesInertAndWritesOnlyUnderOut) {
     EXPECT_EQ(svg_lower.find("<img"), std::string::npos) << e.path();
     EXPECT_THAT(svg, ::testing::HasSubstr("engine &lt;script&gt;alert(1)&lt;/script&gt;")) << e.path();
   }
-  EXPECT_LE(animations, 1) << "one trajectory entry";
+  EXPECT_EQ(animations, 1) << "one trajectory entry, its q1..qN recorded";
 
   // Plot scripts: a name's newline never starts a line of its own (a
   // gnuplot command: system("...") would run), and every label is one
