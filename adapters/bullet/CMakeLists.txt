@@ -45,3 +45,23 @@ if(BULLET32_FOUND AND CROSSDYN_BULLET3COMMON32)
 else()
   crossdyn_adapter_summary("bullet-f32: left out (pkg-config bullet or libBullet3Common not found)")
 endif()
+
+# Raw stepSimulation against the adapter's step (bench/run_all.sh,
+# docs/performance.md): one source, built once per Bullet build, each binary
+# linking only that build and opening only the plugin built against it.
+if(CROSSDYN_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_raw_step_bullet bench_raw_step_bullet.cpp)
+    target_link_libraries(bench_raw_step_bullet PRIVATE crossdyn_core crossdyn_bullet64 benchmark::benchmark
+                                                        crossdyn_warnings)
+    add_dependencies(bench_raw_step_bullet crossdyn-bullet)
+    if(TARGET crossdyn-bullet-f32)
+      add_executable(bench_raw_step_bullet_f32 bench_raw_step_bullet.cpp)
+      target_compile_definitions(bench_raw_step_bullet_f32 PRIVATE CROSSDYN_BULLET_F32)
+      target_link_libraries(bench_raw_step_bullet_f32 PRIVATE crossdyn_core crossdyn_bullet32 benchmark::benchmark
+                                                              crossdyn_warnings)
+      add_dependencies(bench_raw_step_bullet_f32 crossdyn-bullet-f32)
+    endif()
+  endif()
+endif()

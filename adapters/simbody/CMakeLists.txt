@@ -37,3 +37,18 @@ crossdyn_add_adapter(simbody SOURCES simbody_engine.cpp simbody_integrators.cpp
 set_target_properties(crossdyn-simbody PROPERTIES CXX_STANDARD 17)
 target_compile_options(crossdyn-simbody PRIVATE -UNDEBUG)
 crossdyn_adapter_summary("simbody: built (Simbody ${Simbody_VERSION}, C++17)")
+
+# Raw stepTo / calcResidualForceIgnoringConstraints against the adapter's
+# step and inverse (bench/run_all.sh, docs/performance.md); C++17 without
+# NDEBUG, as everything here that includes Simbody's headers.
+if(CROSSDYN_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_raw_step_simbody bench_raw_step_simbody.cpp simbody_integrators.cpp)
+    target_link_libraries(bench_raw_step_simbody PRIVATE crossdyn_core crossdyn_simbody_system benchmark::benchmark
+                                                         crossdyn_warnings)
+    target_compile_options(bench_raw_step_simbody PRIVATE -UNDEBUG)
+    set_target_properties(bench_raw_step_simbody PROPERTIES CXX_STANDARD 17)
+    add_dependencies(bench_raw_step_simbody crossdyn-simbody)
+  endif()
+endif()
