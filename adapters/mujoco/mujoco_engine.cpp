@@ -78,6 +78,9 @@ class MujocoEngine final : public Engine {
     if (model_->nq != arm.dof() || model_->nv != arm.dof())
       throw EngineError("mujoco: the compiled model has nq=" + std::to_string(model_->nq) + ", nv=" +
                         std::to_string(model_->nv) + " for " + std::to_string(arm.dof()) + " joints");
+    if (model_->nu != 0 || model_->na != 0 || model_->nmocap != 0)
+      throw EngineError(
+          "mujoco: the compiled model has actuators or mocap bodies (load_scratch assumes none)");
     tip_site_ = mj_name2id(model_.get(), mjOBJ_SITE, kTipSite);
     if (tip_site_ < 0 || model_->site_bodyid[tip_site_] != arm.dof())
       throw EngineError("mujoco: the compiled model has no tip site on the last body");
@@ -225,12 +228,23 @@ class MujocoEngine final : public Engine {
   }
   Vector copy_out(const mjtNum* src) const { return Eigen::Map<const Vector>(src, dof()); }
 
-  // The scratch data reset and loaded with a state; forces cleared.
+  // The scratch data loaded with a state; forces, accelerations and warnings
+  // cleared. What a query reads of mjData is qpos, qvel, qacc (inverse, set
+  // by the caller), qfrc_applied (forward, set by the caller) and, never
+  // written by the adapter, xfrc_applied (zero); the model has no actuators,
+  // activations or mocap bodies (checked in the constructor) and no
+  // constraints. So the scratch is not mj_resetData'd per query: that clears
+  // the whole arena, 30 of the 31 µs an inverse took (bench/run_all.sh).
+  // Only a MuJoCo error longjmp'd out of an earlier query (it leaves MuJoCo's
+  // stack marked, pstack != 0) still resets it all.
   mjData* load_scratch(const Vector& q, const Vector& qd) {
     mjData* d = scratch_.get();
-    trapped("mujoco: mj_resetData", [&] { mj_resetData(model_.get(), d); });
+    if (d->pstack != 0) trapped("mujoco: mj_resetData", [&] { mj_resetData(model_.get(), d); });
     copy_in(d->qpos, q);
     copy_in(d->qvel, qd);
+    mju_zero(d->qacc, dof());
+    mju_zero(d->qfrc_applied, dof());
+    for (mjWarningStat& w : d->warning) w = mjWarningStat{};  // MuJoCo prints a warning the first time only
     return d;
   }
 
