@@ -220,7 +220,10 @@ class OdeEngine final : public Engine {
       }
       if (!ok) throw EngineError("ode: the step ran out of memory");
       unwrap();
-      if (!q_ref_.allFinite() || !do_qd().allFinite()) throw EngineError("ode: the state diverged");
+      // Rates read in place: do_qd() would allocate a vector per step (bench/run_all.sh).
+      bool finite = q_ref_.allFinite();
+      for (int i = 0; i < dof() && finite; ++i) finite = std::isfinite(sim_->hinge_rate(i));
+      if (!finite) throw EngineError("ode: the state diverged");
     } catch (const EngineError& e) {
       broken_ = e.what();
       throw;
@@ -244,8 +247,12 @@ class OdeEngine final : public Engine {
   // ODE's hinge angle lies in (-pi, pi]: keep q continuous by taking the
   // 2 pi branch nearest the previous value.
   void unwrap() {
-    for (int i = 0; i < dof(); ++i)
-      q_ref_[i] += std::remainder(sim_->hinge_angle(i) - q_ref_[i], 2.0 * std::numbers::pi);
+    for (int i = 0; i < dof(); ++i) {
+      // remainder(x, 2 pi) is x itself for |x| <= pi (the quotient rounds to
+      // 0, half to even): skip the libm call on the usual small step.
+      const double turn = sim_->hinge_angle(i) - q_ref_[i];
+      q_ref_[i] += std::abs(turn) <= std::numbers::pi ? turn : std::remainder(turn, 2.0 * std::numbers::pi);
+    }
   }
 
   std::string variant_;
