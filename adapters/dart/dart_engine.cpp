@@ -30,6 +30,7 @@
 #include <dart/simulation/World.hpp>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <string>
 
 #include "crossdyn/engine.hpp"
@@ -181,7 +182,11 @@ class DartEngine final : public Engine {
       stepping_->setCommands(tau);  // FORCE actuators: the joint torques [N·m]
       world_->step(/*resetCommand=*/true);
     });
-    if (!do_q().allFinite() || !do_qd().allFinite())
+    // Read in place: do_q() and do_qd() would allocate two vectors per step (bench/run_all.sh).
+    bool finite = true;
+    for (std::size_t i = 0; i < stepping_->getNumDofs() && finite; ++i)
+      finite = std::isfinite(stepping_->getPosition(i)) && std::isfinite(stepping_->getVelocity(i));
+    if (!finite)
       throw EngineError(std::string(kName) + ": the state diverged in the step from t = " + format_exact(t0) +
                         " s");
   }
@@ -195,11 +200,12 @@ class DartEngine final : public Engine {
                                      /*withSpringForces=*/false);
       tau = query_->getForces();
     });
-    return tau + damping_torque(qd);
+    tau += damping().cwiseProduct(qd);  // + D qd, in place: no temporaries (bench/run_all.sh)
+    return tau;
   }
   Vector do_forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) override {
     Vector qdd;
-    const Vector applied = tau - damping_torque(qd);
+    const Vector applied = tau - damping().cwiseProduct(qd);  // tau - D qd
     guarded("forward dynamics", [&] {
       load_query(q, qd);
       query_->setCommands(applied);
@@ -270,7 +276,7 @@ class DartEngine final : public Engine {
       throw EngineError(std::string(kName) + ": " + what + ": refused, DART aborted earlier (" + broken_ +
                         ")");
     try {
-      call_dart(std::string(kName) + ": " + what, std::forward<F>(f));
+      call_dart(kName, what, std::forward<F>(f));
     } catch (const EngineError& e) {
       broken_ = what;
       throw;
@@ -281,9 +287,7 @@ class DartEngine final : public Engine {
     query_->setPositions(q);
     query_->setVelocities(qd);
   }
-  Vector damping_torque(const Vector& qd) const {
-    return Eigen::Map<const Vector>(damping_.data(), dof()).cwiseProduct(qd);  // D qd [N·m]
-  }
+  Eigen::Map<const Vector> damping() const { return {damping_.data(), dof()}; }  // d_i [N·m·s/rad]
   const dart::dynamics::BodyNode* last_body() const {
     return query_->getBodyNode(query_->getNumBodyNodes() - 1);
   }

@@ -52,6 +52,17 @@ void call_dart(const std::string& what, F&& f) {
     throw EngineError(what + ": " + message);
 }
 
+// The same with the context "<who>: <what>", composed only on failure: no
+// string is built on the way in (the adapter calls this once per step and
+// per query, where a heap string cost 2 % of a step; bench/run_all.sh).
+template <class F>
+void call_dart(const char* who, const char* what, F&& f) {
+  using Fn = std::remove_reference_t<F>;
+  std::string message;
+  if (!detail::call_guarded([](void* p) { (*static_cast<Fn*>(p))(); }, &f, message))
+    throw EngineError(std::string(who) + ": " + what + ": " + message);
+}
+
 // "6.12.1": DART_VERSION of the headers the adapter was compiled against.
 // DART 6.12 offers no run-time version query (no such function in
 // libdart.so), so EngineInfo::version_source is "build".
