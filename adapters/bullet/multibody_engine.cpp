@@ -209,8 +209,11 @@ class MultiBodyEngine final : public Engine {
     if (steps != 1 || ticks_ != before + 1)
       throw EngineError(std::string(kMultiBodyName) + ": stepSimulation took " +
                         std::to_string(ticks_ - before) + " internal steps instead of 1");
-    if (!do_q().allFinite() || !do_qd().allFinite())
-      throw EngineError(std::string(kMultiBodyName) + ": the state diverged");
+    // Read in place: do_q() and do_qd() would allocate two vectors per step (bench/run_all.sh).
+    bool finite = true;
+    for (int i = 0; i < dof() && finite; ++i)
+      finite = std::isfinite(double(body.getJointPos(i))) && std::isfinite(double(body.getJointVel(i)));
+    if (!finite) throw EngineError(std::string(kMultiBodyName) + ": the state diverged");
   }
 
   Vector do_forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) override {

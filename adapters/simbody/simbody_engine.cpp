@@ -214,8 +214,12 @@ class SimbodyEngine final : public Engine {
                           " did not converge in the step from t = " + number(t0) + " s");
     });
     elapsed_ += dt();
-    if (!do_q().allFinite() || !do_qd().allFinite())
-      throw EngineError("simbody: the state diverged in the step from t = " + number(t0) + " s");
+    // Read in place: do_q() and do_qd() would allocate two vectors per step (bench/run_all.sh).
+    const SimTK::State& s = integ_->getState();
+    bool finite = true;
+    for (int i = 0; i < dof() && finite; ++i)
+      finite = std::isfinite(s.getQ()[i]) && std::isfinite(s.getU()[i]);
+    if (!finite) throw EngineError("simbody: the state diverged in the step from t = " + number(t0) + " s");
   }
 
   Vector do_inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) override {
