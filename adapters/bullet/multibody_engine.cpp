@@ -136,12 +136,16 @@ class MultiBodyEngine final : public Engine {
          "with the defaults, 1000 calls of 1e-3 s take 60 steps of 1/60 s"},
         {"gravity", format_vector(arm().gravity) + " m/s^2", "(0, -10, 0) m/s^2",
          "btMultiBodyDynamicsWorld::setGravity; applied by the world as link forces m g"},
+        // Value and default say only what acts ("none" when d = 0, as
+        // Bullet's own default), so the report's by-value comparison sees
+        // no override; the why goes in the note.
         {"joint_damping",
-         arm().has_damping() ? "joint torque -d qd added before each step (qd at the step's start)"
-                             : "none (d = 0)",
-         "none (btMultibodyLink::m_jointDamping is unused by Bullet)",
-         "exact in forward/inverse dynamics and for semi-implicit Euler; with rk4 the torque is frozen over "
-         "the step's four stages, a first-order error ~ (dt/2) |M^-1 D qdd| per unit time"},
+         arm().has_damping() ? "joint torque -d qd added before each step (qd at the step's start)" : "none",
+         "none",
+         "Bullet has none of its own (btMultibodyLink::m_jointDamping is unused); crossdyn's torque is exact "
+         "in "
+         "forward/inverse dynamics and for semi-implicit Euler; with rk4 it is frozen over the step's four "
+         "stages, a first-order error ~ (dt/2) |M^-1 D qdd| per unit time"},
         {"collisions", "none (no link colliders)", "none until btMultiBodyLinkColliders are added", ""},
         {"sleeping", "off (canSleep = false)", "constructor argument", "a sleeping body stops stepping"},
         {"base", "fixed at the world origin (mass 1 kg, unused)", "constructor argument", ""},

@@ -204,8 +204,7 @@ class RigidEngine final : public Engine {
         {"gravity", format_vector(arm().gravity) + " m/s^2", "(0, -10, 0) m/s^2",
          "btDynamicsWorld::setGravity"},
         {"joint_damping",
-         arm().has_damping() ? "torque pair -d qd about z_i on links i and i-1 before each step"
-                             : "none (d = 0)",
+         arm().has_damping() ? "torque pair -d qd about z_i on links i and i-1 before each step" : "none",
          "none", ""},
         {"collisions", "none (btEmptyShape, filter group and mask 0)",
          "every body pair with overlapping shapes", ""},

@@ -262,6 +262,17 @@ TEST_F(BulletMultiBody, BulletDefaultLinkDampingWouldBeCaught) {
   EXPECT_LT(drift, 2e-11);  // RK4 truncation at dt 1e-3: measured 7.2e-12, 2.8x
 }
 
+// The report decides "overridden" by value: an undamped arm leaves Bullet's
+// (absent) joint damping as it is, a damped one overrides it. The text
+// once carried notes in parentheses ("none (d = 0)" against "none (...is
+// unused...)") and the report's audit marked the undamped case overridden.
+TEST_F(BulletMultiBody, JointDampingIsOverriddenOnlyWhenTheArmIsDamped) {
+  for (const char* id : {"bullet", "bullet-rigid"}) {
+    EXPECT_FALSE(find_setting(make_engine(id, arm3())->info(), "joint_damping")->overridden()) << id;
+    EXPECT_TRUE(find_setting(make_engine(id, cases()[1].arm)->info(), "joint_damping")->overridden()) << id;
+  }
+}
+
 TEST_F(BulletMultiBody, DampedRk4DeclaresFirstOrder) {
   const EngineInfo rk4 = make_engine("bullet:rk4", arm3())->info();
   const EngineInfo damped_rk4 = make_engine("bullet:rk4", cases()[1].arm)->info();
