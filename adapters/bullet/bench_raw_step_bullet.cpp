@@ -37,6 +37,7 @@
 #include "bullet_common.hpp"
 #include "engine/registry.hpp"
 #include "model/model_file.hpp"
+#include "raw_pair.hpp"
 
 namespace {
 
@@ -45,7 +46,7 @@ using namespace crossdyn;
 
 constexpr double kDt = 1e-4;  // [s], bench_engines' step
 const VectorXd kQ0 = Eigen::Vector3d(0.3, -0.2, 0.1), kZero = Eigen::Vector3d::Zero();
-constexpr long kRestart = 20000;  // steps: restart every 2 s of simulated time, as bench_engines
+using bench::kRestart;
 #ifdef CROSSDYN_BULLET_F32
 constexpr const char* kPlugin = "crossdyn-bullet-f32.so";
 #define ENGINE_ID "bullet-f32:euler"
@@ -127,15 +128,7 @@ void BM_RawStep(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 
-void BM_AdapterStep(benchmark::State& st) {
-  auto e = adapter();
-  long k = 0;
-  for (auto _ : st) {
-    e->step(kZero);
-    if (++k % kRestart == 0) e->set_state(kQ0, kZero);
-  }
-  st.SetItemsProcessed(st.iterations());
-}
+void BM_AdapterStep(benchmark::State& st) { bench::time_adapter_steps(st, *adapter(), kQ0); }
 
 BENCHMARK(BM_RawStep)->Name("raw/step/" ENGINE_ID);
 BENCHMARK(BM_AdapterStep)->Name("adapter/step/" ENGINE_ID);
@@ -158,18 +151,6 @@ bool same_steps() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    if (!same_steps()) {
-      std::fprintf(stderr,
-                   "bench_raw_step " ENGINE_ID ": the adapter and raw stepSimulation differ; not timing\n");
-      return 1;
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_raw_step " ENGINE_ID ": %s\n", e.what());
-    return 1;
-  }
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return crossdyn::bench::run_if_same(argc, argv, "bench_raw_step " ENGINE_ID, "raw stepSimulation",
+                                      same_steps);
 }

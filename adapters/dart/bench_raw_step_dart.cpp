@@ -26,6 +26,7 @@
 #include "dart_skeleton.hpp"
 #include "engine/registry.hpp"
 #include "model/model_file.hpp"
+#include "raw_pair.hpp"
 
 namespace {
 
@@ -36,7 +37,7 @@ using namespace crossdyn::dart_adapter;
 constexpr double kDt = 1e-4;  // [s], bench_engines' step
 const VectorXd kQ0 = Eigen::Vector3d(0.3, -0.2, 0.1), kZero = Eigen::Vector3d::Zero();
 const VectorXd kQd = Eigen::Vector3d(0.5, -0.7, 0.9), kQdd = Eigen::Vector3d(1.0, 2.0, 3.0);
-constexpr long kRestart = 20000;  // steps: restart every 2 s of simulated time, as bench_engines
+using bench::kRestart;
 
 struct Raw {
   dart::simulation::WorldPtr world = make_world(default_arm(), kDt);
@@ -67,15 +68,7 @@ void BM_RawStep(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 
-void BM_AdapterStep(benchmark::State& st) {
-  auto e = adapter();
-  long k = 0;
-  for (auto _ : st) {
-    e->step(kZero);
-    if (++k % kRestart == 0) e->set_state(kQ0, kZero);
-  }
-  st.SetItemsProcessed(st.iterations());
-}
+void BM_AdapterStep(benchmark::State& st) { bench::time_adapter_steps(st, *adapter(), kQ0); }
 
 // The adapter's query skeleton: the arm without DART's (implicit) damping;
 // the default arm is undamped, so the adapter's + D qd adds zeros.
@@ -93,10 +86,7 @@ void BM_RawInverse(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(raw_inverse(*s));
 }
 
-void BM_AdapterInverse(benchmark::State& st) {
-  auto e = adapter();
-  for (auto _ : st) benchmark::DoNotOptimize(e->inverse_dynamics(kQ0, kQd, kQdd));
-}
+void BM_AdapterInverse(benchmark::State& st) { bench::time_adapter_inverse(st, *adapter(), kQ0, kQd, kQdd); }
 
 BENCHMARK(BM_RawStep)->Name("raw/step/dart:euler");
 BENCHMARK(BM_AdapterStep)->Name("adapter/step/dart:euler");
@@ -123,12 +113,5 @@ bool same_results() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (!same_results()) {
-    std::fprintf(stderr, "bench_raw_step_dart: the adapter and raw DART differ; not timing\n");
-    return 1;
-  }
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return crossdyn::bench::run_if_same(argc, argv, "bench_raw_step_dart", "raw DART", same_results);
 }

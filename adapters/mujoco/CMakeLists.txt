@@ -32,6 +32,7 @@ if(mujoco_FOUND)
                                                      crossdyn_warnings)
       # Raw mj_step / mj_inverse against the adapter's step / inverse (bench/run_all.sh).
       add_executable(bench_raw_step_mujoco bench_raw_step_mujoco.cpp mjcf.cpp mujoco_support.cpp)
+      target_include_directories(bench_raw_step_mujoco PRIVATE ${PROJECT_SOURCE_DIR}/bench)
       target_link_libraries(bench_raw_step_mujoco PRIVATE crossdyn_core mujoco::mujoco benchmark::benchmark
                                                           crossdyn_warnings)
       add_dependencies(bench_raw_step_mujoco crossdyn-mujoco)

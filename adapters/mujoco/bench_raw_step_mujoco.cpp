@@ -21,6 +21,7 @@
 #include "mjcf.hpp"
 #include "model/model_file.hpp"
 #include "mujoco_support.hpp"
+#include "raw_pair.hpp"
 
 namespace {
 
@@ -30,7 +31,7 @@ using namespace crossdyn;
 constexpr double kDt = 1e-4;  // [s], bench_engines' step
 const VectorXd kQ0 = Eigen::Vector3d(0.3, -0.2, 0.1), kZero = Eigen::Vector3d::Zero();
 const VectorXd kQd = Eigen::Vector3d(0.5, -0.7, 0.9), kQdd = Eigen::Vector3d(1.0, 2.0, 3.0);
-constexpr long kRestart = 20000;  // steps: restart every 2 s of simulated time, as bench_engines
+using bench::kRestart;
 
 struct Raw {
   mujoco::ModelPtr model;
@@ -68,15 +69,7 @@ void BM_RawStep(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 
-void BM_AdapterStep(benchmark::State& st) {
-  auto e = adapter();
-  long k = 0;
-  for (auto _ : st) {
-    e->step(kZero);
-    if (++k % kRestart == 0) e->set_state(kQ0, kZero);
-  }
-  st.SetItemsProcessed(st.iterations());
-}
+void BM_AdapterStep(benchmark::State& st) { bench::time_adapter_steps(st, *adapter(), kQ0); }
 
 void BM_RawInverse(benchmark::State& st) {
   Raw raw;
@@ -88,10 +81,7 @@ void BM_RawInverse(benchmark::State& st) {
   }
 }
 
-void BM_AdapterInverse(benchmark::State& st) {
-  auto e = adapter();
-  for (auto _ : st) benchmark::DoNotOptimize(e->inverse_dynamics(kQ0, kQd, kQdd));
-}
+void BM_AdapterInverse(benchmark::State& st) { bench::time_adapter_inverse(st, *adapter(), kQ0, kQd, kQdd); }
 
 BENCHMARK(BM_RawStep)->Name("raw/step/mujoco:euler");
 BENCHMARK(BM_AdapterStep)->Name("adapter/step/mujoco:euler");
@@ -116,12 +106,5 @@ bool same_steps() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (!same_steps()) {
-    std::fprintf(stderr, "bench_raw_step_mujoco: the adapter and raw mj_step differ; not timing\n");
-    return 1;
-  }
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return crossdyn::bench::run_if_same(argc, argv, "bench_raw_step_mujoco", "raw mj_step", same_steps);
 }

@@ -37,6 +37,7 @@ if(CROSSDYN_BUILD_BENCHMARKS)
       target_include_directories(bench_raw_step_ode SYSTEM PRIVATE ${_ode_includes})
     endif()
     target_compile_definitions(bench_raw_step_ode PRIVATE dIDEDOUBLE CROSSDYN_ODE_PKG_VERSION="${ODE_VERSION}")
+    target_include_directories(bench_raw_step_ode PRIVATE ${PROJECT_SOURCE_DIR}/bench)
     target_link_libraries(bench_raw_step_ode PRIVATE crossdyn_core PkgConfig::ODE benchmark::benchmark
                                                      crossdyn_warnings)
     add_dependencies(bench_raw_step_ode crossdyn-ode)

@@ -21,6 +21,7 @@
 #include "model/model_file.hpp"
 #include "ode_arm.hpp"
 #include "ode_support.hpp"
+#include "raw_pair.hpp"
 
 namespace {
 
@@ -29,7 +30,7 @@ using namespace crossdyn;
 
 constexpr double kDt = 1e-4;  // [s], bench_engines' step
 const VectorXd kQ0 = Eigen::Vector3d(0.3, -0.2, 0.1), kZero = Eigen::Vector3d::Zero();
-constexpr long kRestart = 20000;  // steps: restart every 2 s of simulated time, as bench_engines
+using bench::kRestart;
 
 struct Raw {
   ode::OdeArm sim;
@@ -55,15 +56,7 @@ void BM_RawStep(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 
-void BM_AdapterStep(benchmark::State& st) {
-  auto e = adapter();
-  long k = 0;
-  for (auto _ : st) {
-    e->step(kZero);
-    if (++k % kRestart == 0) e->set_state(kQ0, kZero);
-  }
-  st.SetItemsProcessed(st.iterations());
-}
+void BM_AdapterStep(benchmark::State& st) { bench::time_adapter_steps(st, *adapter(), kQ0); }
 
 BENCHMARK(BM_RawStep)->Name("raw/step/ode:step");
 BENCHMARK(BM_AdapterStep)->Name("adapter/step/ode:step");
@@ -87,12 +80,5 @@ bool same_steps() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (!same_steps()) {
-    std::fprintf(stderr, "bench_raw_step_ode: the adapter and raw dWorldStep differ; not timing\n");
-    return 1;
-  }
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return crossdyn::bench::run_if_same(argc, argv, "bench_raw_step_ode", "raw dWorldStep", same_steps);
 }

@@ -45,6 +45,7 @@ if(CROSSDYN_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_executable(bench_raw_step_simbody bench_raw_step_simbody.cpp simbody_integrators.cpp)
+    target_include_directories(bench_raw_step_simbody PRIVATE ${PROJECT_SOURCE_DIR}/bench)
     target_link_libraries(bench_raw_step_simbody PRIVATE crossdyn_core crossdyn_simbody_system benchmark::benchmark
                                                          crossdyn_warnings)
     target_compile_options(bench_raw_step_simbody PRIVATE -UNDEBUG)
