@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -197,6 +198,10 @@ class Engine {
   Engine& operator=(const Engine&) = delete;
 
   virtual EngineInfo info() const = 0;
+  // Fixed for the engine's life: the public methods below ask once, at
+  // their first call, and keep the answer (building Capabilities allocates
+  // its `how` strings; asking per call cost DART's inverse dynamics 79 ns,
+  // bench/run_all.sh). An engine is used from one thread at a time.
   virtual Capabilities capabilities() const = 0;
 
   int dof() const { return arm_.dof(); }
@@ -220,44 +225,44 @@ class Engine {
 
   // Does not change the engine's state (adapters restore what they touch).
   Vector inverse_dynamics(const Vector& q, const Vector& qd, const Vector& qdd) {
-    require(capabilities().inverse_dynamics, "inverse dynamics");
+    require(&Capabilities::inverse_dynamics, "inverse dynamics");
     check("inverse_dynamics", "q", q);
     check("inverse_dynamics", "qd", qd);
     check("inverse_dynamics", "qdd", qdd);
     return do_inverse_dynamics(q, qd, qdd);
   }
   Vector forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) {
-    require(capabilities().forward_dynamics, "forward dynamics");
+    require(&Capabilities::forward_dynamics, "forward dynamics");
     check("forward_dynamics", "q", q);
     check("forward_dynamics", "qd", qd);
     check("forward_dynamics", "tau", tau);
     return do_forward_dynamics(q, qd, tau);
   }
   Matrix mass_matrix(const Vector& q) {
-    require(capabilities().mass_matrix, "mass matrix");
+    require(&Capabilities::mass_matrix, "mass matrix");
     check("mass_matrix", "q", q);
     return do_mass_matrix(q);
   }
   Vector bias(const Vector& q, const Vector& qd) {
-    require(capabilities().bias, "bias");
+    require(&Capabilities::bias, "bias");
     check("bias", "q", q);
     check("bias", "qd", qd);
     return do_bias(q, qd);
   }
   // Energy of the current state, as the engine itself computes it.
   Energy energy() {
-    require(capabilities().energy, "energy");
+    require(&Capabilities::energy, "energy");
     return do_energy();
   }
   // Largest distance between the two bodies' copies of a joint anchor [m].
   double joint_separation() {
-    require(capabilities().joint_separation, "joint separation");
+    require(&Capabilities::joint_separation, "joint separation");
     return do_joint_separation();
   }
   // The tip p_{N+1}: the far end of the last link's centre line, world
   // frame [m], at joint angles q (does not change the engine's state).
   Eigen::Vector3d tip_position(const Vector& q) {
-    require(capabilities().tip_position, "tip position");
+    require(&Capabilities::tip_position, "tip position");
     check("tip_position", "q", q);
     const Eigen::Vector3d p = do_tip_position(q);
     if (!p.allFinite()) throw EngineError(info().id() + ": tip_position returned a non-finite point");
@@ -267,7 +272,7 @@ class Engine {
   // (z_j × (p_{N+1} − p_j), z_j) — linear rows [m/rad] first, then angular
   // rows [1] — so that (v_tip, ω_N) = J(q) qd.
   Matrix tip_jacobian(const Vector& q) {
-    require(capabilities().tip_jacobian, "tip Jacobian");
+    require(&Capabilities::tip_jacobian, "tip Jacobian");
     check("tip_jacobian", "q", q);
     Matrix J = do_tip_jacobian(q);
     if (J.rows() != 6 || J.cols() != dof())
@@ -303,12 +308,15 @@ class Engine {
                        " entries, the arm has " + std::to_string(dof()) + " joints");
     if (!v.allFinite()) throw InputError(std::string(what) + ": " + name + " is not finite");
   }
-  void require(const Capability& c, const char* what) const {
+  void require(Capability Capabilities::*which, const char* what) const {
+    if (!capabilities_) capabilities_ = capabilities();
+    const Capability& c = (*capabilities_).*which;
     if (!c.offered()) throw Unsupported(info().id() + " offers no " + what + ": " + c.how);
   }
 
   Arm arm_;
   double dt_;
+  mutable std::optional<Capabilities> capabilities_;  // capabilities(), asked at the first require
 };
 
 // For engines and formulations that hold only in the plane (every joint
@@ -350,7 +358,9 @@ class Plugin {
 // Bump when anything above (or in arm.hpp) changes layout or meaning.
 // 3: joint axes (Link::axis), tip position and Jacobian capabilities,
 //    EngineInfo::version_source, Setting::overridden by value.
-inline constexpr int kPluginAbiVersion = 3;
+// 4: Engine keeps capabilities() after its first use (a member, and
+//    capabilities() must not change over an engine's life).
+inline constexpr int kPluginAbiVersion = 4;
 
 }  // namespace crossdyn
 
