@@ -46,6 +46,7 @@ file(RELATIVE_PATH CROSSDYN_PLUGIN_DIR_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_
 
 include(cmake/CrossdynAdapter.cmake)
 include(cmake/CrossdynSanitize.cmake)
+include(cmake/CrossdynTests.cmake)
 
 add_subdirectory(src)
 add_subdirectory(adapters)

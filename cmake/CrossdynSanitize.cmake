@@ -23,6 +23,16 @@ if(CROSSDYN_SANITIZE OR CROSSDYN_FUZZ)
   add_compile_options(-O1 -g1)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen trusts glibc's malloc to be 16-byte aligned, and so frees with
+  # plain free(), only when __SANITIZE_ADDRESS__ is not defined
+  # (Eigen/src/Core/util/Memory.h); otherwise it uses its own over-aligned
+  # handmade_aligned_malloc/free. libdart is built without ASan, so vectors
+  # it allocates (MetaSkeleton::getPositions() and the like) came from
+  # malloc, and our instrumented code freed them as handmade blocks:
+  # heap-buffer-overflow in handmade_aligned_free, 48 DART tests
+  # (2026-12-15). ASan's malloc aligns to 16 bytes on x86-64 as glibc's
+  # does, so the uninstrumented choice is right for both sides.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     # clang links the sanitizer runtimes into executables only: a plugin's
     # hooks stay undefined until crossdyn (or a test) loads it.

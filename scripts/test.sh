@@ -55,10 +55,16 @@ asan=${CROSSDYN_ASAN_BUILD_DIR:-build-asan}
 fz=${CROSSDYN_FUZZ_BUILD_DIR:-build-fuzz}
 
 if [ $sanitize -eq 1 ]; then
-  # Every test under ASan + UBSan except (docs/reliability.md, "Sanitizers"):
+  # Every unit, conformance and engine test under ASan + UBSan; left to the
+  # normal pass (docs/reliability.md, "Sanitizers"):
   #  - Sdk.OutOfTreeAdapter: installs crossdyn and builds the example adapter
   #    as a separate CMake project without the sanitizers; it tests packaging,
-  #    which the normal pass covers, and would add a second build to the pass;
+  #    and would add a second build to the pass;
+  #  - the long suites: whole suite files through the CLI (suites/ci.yaml
+  #    took 224 s under ASan, the damped suite 32 s, the four-shard runs
+  #    51 s, the scaling examples 28 s; measured 2026-12-15). They drive the
+  #    same scenarios and adapters as the harness, engine and conformance
+  #    tests run here, on more engines and longer;
   #  - the benchmarks (not built: timing under ASan measures ASan).
   stamp "configure and build with -fsanitize=address,undefined ($asan, -j$jobs)"
   mkdir -p "$asan"
@@ -67,15 +73,30 @@ if [ $sanitize -eq 1 ]; then
   cmake --build "$asan" -j"$jobs"
   stamp "tests under the sanitizers"
   supp=$PWD/tests/reliability/sanitizers
+  # In this tree each GoogleTest binary is one ctest test per shard, not one
+  # per case (cmake/CrossdynTests.cmake says why), so the long suites are
+  # left out by GoogleTest's own filter, the rest by ctest's.
+  gtest_long='Validate.CiSuitePassesAndWritesJunit:Validate.DampedSuitePasses:ShardEndToEnd.*'
   # detect_leaks: LeakSanitizer at exit (forked jobs _exit and are not checked);
   # abort_on_error so a finding is a crash ctest reports; UBSan halts (the
   # build also says -fno-sanitize-recover=undefined).
+  # intercept_tls_get_addr=0: GCC 12's runtime takes some dynamic-TLS blocks
+  # for glibc 2.19's layout (google/sanitizers#1322) and its leak checker
+  # then dies scanning a bogus range ("Tracer caught signal 11", "DTLS 7 at
+  # 0xf09-0x80000200b"): every `crossdyn engines --json` did, 2026-12-15. The
+  # cost: pointers held only in plugins' thread_local storage are not roots.
   (
-    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:intercept_tls_get_addr=0"
     export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
-    cd "$asan" && ctest --output-on-failure -j"$jobs" --timeout 1200 -E '^Sdk\.OutOfTreeAdapter$'
+    export GTEST_FILTER="-$gtest_long"
+    cd "$asan" && ctest --output-on-failure -j"$jobs" --timeout 1200 -E '^(Sdk\.OutOfTreeAdapter|Scaling\.Examples)$'
   )
+  # The cases behind the shards: GoogleTest's own summary lines, summed.
+  awk '/^\[  PASSED  \] [0-9]+ test/ {p += $4} /^\[  SKIPPED \] [0-9]+ test/ {s += $4}
+       /^\[  FAILED  \] [0-9]+ test/ {f += $4}
+       END {printf "sanitizer pass: GoogleTest cases %d passed, %d skipped, %d failed\n", p, s, f}' \
+    "$asan/Testing/Temporary/LastTest.log" >&2
 fi
 
 if [ $fuzz -eq 1 ]; then

@@ -34,7 +34,7 @@ add_dependencies(foundation_tests crossdyn)
 foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(foundation_tests crossdyn-${adapter})  # `crossdyn engines` lists them all
 endforeach()
-gtest_discover_tests(foundation_tests DISCOVERY_TIMEOUT 30)
+crossdyn_gtest(foundation_tests DISCOVERY_TIMEOUT 30)
 
 # The reference's precision: quad against the sympy data, the ladder, a
 # loosened reference. gnu++20 for the Quad scalar (src/CMakeLists.txt,
@@ -46,7 +46,7 @@ target_compile_definitions(precision_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}
 target_link_libraries(precision_tests PRIVATE crossdyn_core GTest::gtest_main crossdyn_warnings)
 set_target_properties(precision_tests PROPERTIES CXX_EXTENSIONS ON)
 add_dependencies(precision_tests crossdyn-analytic)  # analytic:rk4 is a plugin
-gtest_discover_tests(precision_tests DISCOVERY_TIMEOUT 30)
+crossdyn_gtest(precision_tests DISCOVERY_TIMEOUT 30)
 
 # The conformance suite: one test per engine variant x model x check, over
 # every plugin this build produced (tests/conformance/tolerances.hpp).
@@ -61,7 +61,7 @@ target_link_libraries(conformance_tests PRIVATE crossdyn_core crossdyn_conforman
 foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(conformance_tests crossdyn-${adapter})
 endforeach()
-gtest_discover_tests(conformance_tests TEST_PREFIX "conformance." DISCOVERY_TIMEOUT 60)
+crossdyn_gtest(conformance_tests TEST_PREFIX "conformance." DISCOVERY_TIMEOUT 60 SHARDS 4)
 
 # The harness: suite files, metrics, isolated jobs, and validate end to end.
 add_library(crossdyn-crashy MODULE harness/crashy_plugin.cpp)
@@ -95,7 +95,7 @@ add_dependencies(harness_tests crossdyn crossdyn-crashy crossdyn-prescribed)
 foreach(adapter IN LISTS CROSSDYN_BUILT_ADAPTERS)
   add_dependencies(harness_tests crossdyn-${adapter})
 endforeach()
-gtest_discover_tests(harness_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+crossdyn_gtest(harness_tests DISCOVERY_TIMEOUT 60 TIMEOUT 300 SHARDS 2)
 
 # docs/scaling.md's examples (examples/scaling/): the Slurm array, the
 # Kubernetes indexed Job and the GitHub Actions matrix, each run here with 4

@@ -43,15 +43,19 @@ class CrashyEngine final : public crossdyn::Engine {
   }
 
  protected:
+  // A real invalid write, the kernel's SIGSEGV. Not checked by UBSan: in
+  // the sanitizer tree its null-pointer check would report the store and
+  // exit 1 first, and the test is of a job killed by a signal.
+  __attribute__((no_sanitize("undefined"))) static void segfault() {
+    volatile int* p = nullptr;
+    *p = 1;
+  }
   void do_set_state(const Vector& q, const Vector& qd) override { q_ = q, qd_ = qd; }
   Vector do_q() const override { return q_; }
   Vector do_qd() const override { return qd_; }
   void do_step(const Vector&) override {
     if (variant_ == "abort") std::abort();
-    if (variant_ == "segv") {
-      volatile int* p = nullptr;
-      *p = 1;
-    }
+    if (variant_ == "segv") segfault();
     if (variant_ == "exit") std::exit(3);
     if (variant_ == "hang") std::this_thread::sleep_for(std::chrono::hours(1));
     if (variant_ == "throw") throw crossdyn::EngineError("crashy: thrown on purpose");

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -114,9 +115,21 @@ TEST_F(Validate, HandoutSuiteFailsOnTheWrongTermsOnly) {
 
 TEST_F(Validate, ACrashingEngineFailsAloneWithItsReason) {
   ::setenv("CROSSDYN_PLUGIN_PATH", CROSSDYN_TEST_PLUGIN_DIR, 1);
+  // Under AddressSanitizer (scripts/test.sh --sanitize) the job's SIGSEGV
+  // would be caught by ASan's handler, reported and turned into an abort
+  // (signal 6); handle_segv=0 leaves the signal to the kernel, as in a
+  // normal build, so the reason under test is the same in both builds.
+  // Ignored when the binary has no ASan runtime.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string saved = asan ? asan : "";
+  ::setenv("ASAN_OPTIONS", (saved + (saved.empty() ? "" : ":") + "handle_segv=0").c_str(), 1);
   const CommandResult r =
       run_crossdyn("validate " + kSrc + "/tests/harness/data/crashy.yaml --out " + dir.string());
   ::unsetenv("CROSSDYN_PLUGIN_PATH");
+  if (asan)
+    ::setenv("ASAN_OPTIONS", saved.c_str(), 1);
+  else
+    ::unsetenv("ASAN_OPTIONS");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_THAT(r.out, HasSubstr("crashed: killed by signal 6"));
   EXPECT_THAT(r.out, HasSubstr("crashed: killed by signal 11"));

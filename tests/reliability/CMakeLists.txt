@@ -52,7 +52,7 @@ target_compile_definitions(reliability_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFIN
 target_link_libraries(reliability_tests PRIVATE crossdyn_core crossdyn_report GTest::gmock GTest::gtest_main
                                                 crossdyn_warnings)
 add_dependencies(reliability_tests crossdyn crossdyn-crashy strip_volatile ${_odd_plugins} ${_plugin_deps})
-gtest_discover_tests(reliability_tests TEST_PREFIX "reliability." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+crossdyn_gtest(reliability_tests TEST_PREFIX "reliability." DISCOVERY_TIMEOUT 60 TIMEOUT 300)
 
 add_test(NAME Reliability.Determinism
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:crossdyn> $<TARGET_FILE:strip_volatile>

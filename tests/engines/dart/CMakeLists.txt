@@ -19,4 +19,4 @@ target_compile_definitions(crossdyn-dart-tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEF
                            CROSSDYN_DART_PLUGIN="$<TARGET_FILE:crossdyn-dart>"
                            CROSSDYN_EXE="$<TARGET_FILE:crossdyn>")
 add_dependencies(crossdyn-dart-tests crossdyn crossdyn-dart crossdyn-analytic)
-gtest_discover_tests(crossdyn-dart-tests DISCOVERY_TIMEOUT 60)
+crossdyn_gtest(crossdyn-dart-tests DISCOVERY_TIMEOUT 60)

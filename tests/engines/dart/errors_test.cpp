@@ -18,10 +18,25 @@
 #include "dart_test_support.hpp"
 #include "support/run_command.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace crossdyn::testing {
 namespace {
 
 using Vector = Eigen::VectorXd;
+
+// Under LeakSanitizer (scripts/test.sh --sanitize): a DART assertion the
+// adapter traps leaves DART's temporaries allocated (the trap jumps out of
+// DART past their destructors; dart_support.hpp): 2 x 48 bytes per trapped
+// call, seen 2026-12-15. Allocations this thread makes while one of these
+// lives are not reported; a leak anywhere else still fails the test.
+#if defined(__SANITIZE_ADDRESS__)
+using IgnoreTrappedDartLeaks = __lsan::ScopedDisabler;
+#else
+struct IgnoreTrappedDartLeaks {};
+#endif
 
 // Runs f with file descriptor 1 sent to a temporary file; returns what was
 // written there.
@@ -90,6 +105,7 @@ TEST(DartErrors, DartAssertionsBecomeEngineErrors) {
     bool threw = false;
     for (int k = 0; k < 50 && !threw; ++k) {
       try {
+        [[maybe_unused]] const IgnoreTrappedDartLeaks ignore;
         dart->step(c.tau);
       } catch (const EngineError& e) {
         threw = true;
@@ -111,7 +127,10 @@ TEST(DartErrors, AnAbortedEngineRefusesEveryCall) {
   dart->set_state(zero, Vector::Constant(3, 1e200));
   sigset_t before, after;
   pthread_sigmask(SIG_BLOCK, nullptr, &before);
-  EXPECT_THROW(dart->step(zero), EngineError);
+  {
+    [[maybe_unused]] const IgnoreTrappedDartLeaks ignore;
+    EXPECT_THROW(dart->step(zero), EngineError);
+  }
   pthread_sigmask(SIG_BLOCK, nullptr, &after);
   for (int sig = 1; sig < NSIG; ++sig)
     EXPECT_EQ(sigismember(&before, sig), sigismember(&after, sig)) << "signal " << sig << " mask changed";

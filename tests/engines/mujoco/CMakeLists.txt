@@ -20,4 +20,4 @@ target_compile_definitions(crossdyn-mujoco-tests PRIVATE ${CROSSDYN_SOURCE_DIR_D
                            CROSSDYN_EXE="$<TARGET_FILE:crossdyn>")
 # The command-line tests run crossdyn with the mujoco and analytic engines.
 add_dependencies(crossdyn-mujoco-tests crossdyn-mujoco crossdyn crossdyn-analytic)
-gtest_discover_tests(crossdyn-mujoco-tests DISCOVERY_TIMEOUT 60)
+crossdyn_gtest(crossdyn-mujoco-tests DISCOVERY_TIMEOUT 60 SHARDS 2)

@@ -9,4 +9,4 @@ target_link_libraries(crossdyn-simbody-tests PRIVATE GTest::gtest_main crossdyn_
                                                      crossdyn_warnings)
 target_compile_definitions(crossdyn-simbody-tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE})
 add_dependencies(crossdyn-simbody-tests crossdyn-simbody crossdyn-analytic)
-gtest_discover_tests(crossdyn-simbody-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+crossdyn_gtest(crossdyn-simbody-tests DISCOVERY_TIMEOUT 60 TIMEOUT 300 SHARDS 4)
