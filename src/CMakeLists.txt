@@ -26,7 +26,7 @@ target_link_libraries(crossdyn_interface INTERFACE Eigen3::Eigen)
 target_compile_features(crossdyn_interface INTERFACE cxx_std_17)
 
 # model/: arm description, loading, validation. Knows no engine.
-add_library(crossdyn_model STATIC model/model_file.cpp)
+add_library(crossdyn_model STATIC model/model_file.cpp model/generate.cpp)
 target_include_directories(crossdyn_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crossdyn_model PUBLIC crossdyn_interface PRIVATE yaml-cpp crossdyn_warnings)
 

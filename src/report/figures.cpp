@@ -141,6 +141,7 @@ Plot curves_plot(const Json& sc, const Json& spec, const std::string& label, con
          text_of(spec, "xlabel"), text_of(spec, "ylabel")};
   p.logx = flag_of(spec, "logx", false);
   p.logy = flag_of(spec, "logy", true);
+  p.xticks_plain = flag_of(spec, "xticks_plain", false);
   const bool abs_y = flag_of(spec, "abs_y", false), points = flag_of(spec, "points", false);
   double xmin = INFINITY, xmax = -INFINITY;
   for (const RunData& r : runs) {

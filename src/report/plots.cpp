@@ -61,7 +61,10 @@ std::string gnuplot_script(const Plot& p) {
     << "set grid xtics ytics lc rgb '#dddddd'\n";
   if (p.logy)
     s << "set logscale y\nset format y '%.0e'\nset mytics 1  # no minor ticks: a decade per major tick\n";
-  if (p.logx) s << "set logscale x\nset format x '%.0e'\nset mxtics 1\n";
+  if (p.logx && p.xticks_plain)
+    s << "set logscale x 2\nset format x '%g'\nset mxtics 1\n";
+  else if (p.logx)
+    s << "set logscale x\nset format x '%.0e'\nset mxtics 1\n";
   if (!std::isnan(p.xmin) && !std::isnan(p.xmax))
     s << "set xrange [" << exact_number(p.xmin) << ":" << exact_number(p.xmax) << "]\n";
 

@@ -55,6 +55,7 @@ struct Plot {
   std::string figure, panel;
   int width = 960, height = 560;  // pixels
   bool logx = false, logy = true;
+  bool xticks_plain = false;      // a log x axis in powers of 2, labelled 2, 4, 8 (arm sizes), not 1e+01
   double xmin = NAN, xmax = NAN;  // explicit x range, else autoscale
   std::vector<Curve> curves;
   std::vector<HLine> hlines;

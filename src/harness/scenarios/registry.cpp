@@ -15,7 +15,8 @@
   X(zero_gravity_spin)             \
   X(timestep_sweep)                \
   X(integrator_matched)            \
-  X(divergence)
+  X(divergence)                    \
+  X(scaling)
 
 namespace crossdyn::harness {
 
