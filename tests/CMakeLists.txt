@@ -86,7 +86,8 @@ add_executable(harness_tests
   harness/test_validate_cli.cpp
   harness/test_shard.cpp
   harness/test_sweep_timing.cpp
-  harness/test_scaling_scenario.cpp)
+  harness/test_scaling_scenario.cpp
+  harness/test_pipeline.cpp)
 target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(harness_tests PRIVATE ${CROSSDYN_SOURCE_DIR_DEFINE}
                                                  CROSSDYN_EXE="$<TARGET_FILE:crossdyn>"

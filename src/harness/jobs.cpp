@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 
 #include "crossdyn/engine.hpp"
 #include "io/interrupt.hpp"
@@ -108,16 +109,21 @@ const char* to_string(JobOutcome::Status s) {
 }
 
 std::vector<JobOutcome> run_isolated(const std::vector<Job>& jobs, int parallel, double timeout,
-                                     const std::function<void(std::size_t, std::size_t)>& progress) {
+                                     const std::function<void(std::size_t, std::size_t)>& progress,
+                                     const JobSchedule& schedule) {
   std::vector<JobOutcome> outcomes(jobs.size());
   std::vector<Running> running;
-  std::size_t next = 0, done = 0;
+  std::vector<bool> started(jobs.size(), false);
+  std::size_t first = 0, done = 0;  // first: no job before it is waiting to start
   if (parallel < 1) parallel = 1;
   // SIGINT/SIGTERM kill the running children and end crossdyn (io/interrupt.hpp).
   io::install_interrupt_handler();
   std::fflush(nullptr);  // a child must not inherit unflushed parent output
   while (done < jobs.size()) {
-    while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
+    for (std::size_t next = first; next < jobs.size() && static_cast<int>(running.size()) < parallel;
+         ++next) {
+      if (started[next] || (schedule.ready && !schedule.ready(next))) continue;
+      started[next] = true;
       int fds[2];
       if (::pipe(fds) != 0) throw std::runtime_error("pipe() failed");
       pid_t pid = 0;
@@ -134,8 +140,11 @@ std::vector<JobOutcome> run_isolated(const std::vector<Job>& jobs, int parallel,
       }
       ::close(fds[1]);
       running.push_back({next, pid, fds[0], Clock::now(), {}});
-      ++next;
     }
+    while (first < jobs.size() && started[first]) ++first;
+    if (running.empty())
+      throw std::logic_error("run_isolated: " + std::to_string(jobs.size() - done) +
+                             " jobs wait for jobs that never end (first: " + jobs[first].label + ")");
     std::vector<pollfd> polls;
     for (const Running& r : running) polls.push_back({r.fd, POLLIN, 0});
     ::poll(polls.data(), polls.size(), 100);
@@ -162,6 +171,7 @@ std::vector<JobOutcome> run_isolated(const std::vector<Job>& jobs, int parallel,
         ::close(r.fd);
         io::unregister_child(r.pid);
         finish(r, outcomes[r.index]);
+        if (schedule.done) schedule.done(r.index, outcomes[r.index]);
         running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
         polls.erase(polls.begin() + static_cast<std::ptrdiff_t>(i));
         ++done;

@@ -318,39 +318,42 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
       }
   }
 
-  // Phase 1: references, in parallel, each isolated too.
+  // Phases 1 and 2 in one queue, each job isolated: the references (longest
+  // first), then every engine x scenario x model run (of this shard), each
+  // started as soon as its scenario's references on its model have ended.
+  // With phases one after the other, the longest reference ran alone at the
+  // end of phase 1 (docs/performance.md, "Parallel jobs"). A reference that
+  // cannot be computed (its job threw, crashed or timed out) fails every run
+  // of that scenario on that model, with the reason; the other scenarios and
+  // models still run.
   struct Needed {
     const ScenarioSpec* s;
     const SuiteModel* m;
     double dt;
+    double steps;  // duration / dt: the cost estimate that orders the queue
   };
+  using Key = std::pair<std::string, std::string>;  // (scenario, model)
   std::vector<Needed> needed;
-  std::vector<Job> ref_jobs;
   for (const ScenarioSpec& s : suite.scenarios)
     for (const std::string& model : s.models)
       for (double dt : s.scenario->reference_dts()) {
         if (!wanted.count({&s, model})) continue;
-        const Needed n{&s, &suite.model(model), dt};
-        needed.push_back(n);
-        ref_jobs.push_back(
-            {s.name + (several_models ? " on " + model : ""), [n, settings = suite.reference] {
-               return to_json(compute_reference(n.s->scenario->reference_trajectory(*n.m, n.dt), settings))
-                   .dump();
-             }});
+        const TrajectorySpec spec = s.scenario->reference_trajectory(suite.model(model), dt);
+        needed.push_back({&s, &suite.model(model), dt, spec.duration / dt});
       }
-  const std::vector<JobOutcome> ref_out = run_isolated(ref_jobs, jobs, suite.timeout, progress("references"));
-  // A reference that cannot be computed (its job threw, crashed or timed
-  // out) fails every run of that scenario on that model, with the reason;
-  // the other scenarios and models still run.
-  std::map<std::pair<std::string, std::string>, ReferenceSet> refs;         // (scenario, model) -> references
-  std::map<std::pair<std::string, std::string>, std::string> no_reference;  // (scenario, model) -> why
-  for (std::size_t i = 0; i < needed.size(); ++i) {
-    const std::pair<std::string, std::string> key{needed[i].s->name, needed[i].m->name};
-    if (ref_out[i].status != JobOutcome::Status::ok)
-      no_reference.emplace(key, "no reference at dt " + results::short_number(needed[i].dt) + " s (" +
-                                    to_string(ref_out[i].status) + "): " + ref_out[i].reason);
-    else
-      refs[key].by_dt[needed[i].dt] = reference_from_json(Json::parse(ref_out[i].output));
+  std::stable_sort(needed.begin(), needed.end(),
+                   [](const Needed& a, const Needed& b) { return a.steps > b.steps; });
+  std::map<Key, ReferenceSet> refs;         // (scenario, model) -> references
+  std::map<Key, std::string> no_reference;  // (scenario, model) -> why
+  std::map<Key, std::size_t> pending;       // (scenario, model) -> references not ended yet
+  std::vector<Job> queue;
+  for (const Needed& n : needed) {
+    ++pending[{n.s->name, n.m->name}];
+    queue.push_back(
+        {n.s->name + (several_models ? " on " + n.m->name : ""), [n, settings = suite.reference] {
+           return to_json(compute_reference(n.s->scenario->reference_trajectory(*n.m, n.dt), settings))
+               .dump();
+         }});
   }
   static const ReferenceSet kNoReferences;
   auto references_of = [&refs](const std::string& s, const std::string& m) -> const ReferenceSet& {
@@ -358,24 +361,46 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
     return it == refs.end() ? kNoReferences : it->second;
   };
 
-  // Phase 2: every engine x scenario x model job (of this shard).
-  std::vector<Job> run_jobs;
   const EngineFactory factory = registry_engines();
-  for (const Slot& slot : slots) {
-    const ScenarioSpec& s = *slot.s;
-    const SuiteModel& m = *slot.m;
-    const EngineSpec& e = *slot.e;
-    if (starts.at({e.label, m.name}).status != "ok" || no_reference.count({s.name, m.name})) continue;
-    const ReferenceSet& r = references_of(s.name, m.name);
-    run_jobs.push_back(
-        {e.label + " " + s.name + (several_models ? " on " + m.name : ""), [&s, &m, &e, &r, &factory] {
-           return s.scenario->run(RunContext{m, e, r, factory}).dump();
+  std::vector<std::size_t> slot_job(slots.size(), 0);  // the job of each slot whose engine started
+  std::vector<Key> waits_on(needed.size());            // a run's (scenario, model); unused for references
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    const ScenarioSpec& s = *slots[i].s;
+    const SuiteModel& m = *slots[i].m;
+    const EngineSpec& e = *slots[i].e;
+    if (starts.at({e.label, m.name}).status != "ok") continue;
+    slot_job[i] = queue.size();
+    // Looked up in the child: the parent stores each reference as it ends,
+    // before it starts a run that needs it (JobSchedule::done).
+    queue.push_back(
+        {e.label + " " + s.name + (several_models ? " on " + m.name : ""),
+         [&s, &m, &e, &refs, &no_reference, &references_of, &factory]() -> std::string {
+           if (no_reference.count({s.name, m.name})) return "{}";  // not run: reported as its reason
+           return s.scenario->run(RunContext{m, e, references_of(s.name, m.name), factory}).dump();
          }});
+    waits_on.push_back({s.name, m.name});
   }
-  const std::vector<JobOutcome> outcomes = run_isolated(run_jobs, jobs, suite.timeout, progress("runs"));
+  JobSchedule schedule;
+  schedule.ready = [&](std::size_t j) {
+    if (j < needed.size()) return true;
+    const auto it = pending.find(waits_on[j]);
+    return it == pending.end() || it->second == 0;
+  };
+  schedule.done = [&](std::size_t j, const JobOutcome& o) {
+    if (j >= needed.size()) return;
+    const Needed& n = needed[j];
+    const Key key{n.s->name, n.m->name};
+    --pending[key];
+    if (o.status != JobOutcome::Status::ok)
+      no_reference.emplace(key, "no reference at dt " + results::short_number(n.dt) + " s (" +
+                                    to_string(o.status) + "): " + o.reason);
+    else
+      refs[key].by_dt[n.dt] = reference_from_json(Json::parse(o.output));
+  };
+  const std::vector<JobOutcome> outcomes =
+      run_isolated(queue, jobs, suite.timeout, progress("jobs"), schedule);
 
   Json scenarios = Json::array(), checks = Json::array();
-  std::size_t next = 0;
   for (const ScenarioSpec& s : suite.scenarios)
     for (const std::string& model : s.models) {
       const SuiteModel& m = suite.model(model);
@@ -411,7 +436,8 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
       }
       if (!references.empty()) sj["references"] = references;
       sj["runs"] = Json::array();
-      for (const Slot& slot : slots) {
+      for (std::size_t i = 0; i < slots.size(); ++i) {
+        const Slot& slot = slots[i];
         if (slot.s != &s || slot.m != &m) continue;
         Json run{{"engine", slot.e->label}};
         const Start& st = starts.at({slot.e->label, model});
@@ -423,7 +449,7 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
           run["status"] = "error";
           run["reason"] = missing_ref->second;
         } else {
-          const JobOutcome& o = outcomes[next++];
+          const JobOutcome& o = outcomes[slot_job[i]];
           run["status"] = to_string(o.status);
           run["wall_seconds"] = o.wall_seconds;
           if (o.status == JobOutcome::Status::ok) {

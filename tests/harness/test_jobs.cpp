@@ -6,6 +6,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -101,6 +102,47 @@ TEST(Jobs, RunInParallel) {
     pids.insert(o.output.substr(o.output.find(" pid ")));
   }
   EXPECT_EQ(pids.size(), 4u) << "each job runs in its own process";
+}
+
+// JobSchedule (harness/jobs.hpp): a job that waits is started only after
+// the jobs it needs have ended and their `done` has run in the parent, so
+// it sees what `done` stored; jobs that need nothing start first, in list
+// order, around it. run_suite starts each run after its references this way.
+TEST(JobSchedule, AWaitingJobSeesWhatDoneStored) {
+  std::string stored = "(not yet)";
+  std::vector<Job> jobs = {
+      {"needs 2", [&stored] { return "saw " + stored; }},
+      {"free", [] { return std::string("free"); }},
+      {"input", [] { return std::string("the input"); }},
+  };
+  std::vector<std::size_t> ended;
+  JobSchedule schedule;
+  schedule.ready = [&ended](std::size_t i) {
+    return i != 0 || std::find(ended.begin(), ended.end(), 2u) != ended.end();
+  };
+  schedule.done = [&](std::size_t i, const JobOutcome& o) {
+    ended.push_back(i);
+    if (i == 2) stored = o.output;
+  };
+  const auto out = run_isolated(jobs, 1, /*timeout=*/30.0, {}, schedule);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].output, "saw the input");
+  EXPECT_EQ(out[1].output, "free");
+  // One at a time: the free jobs in list order, then the one that waited.
+  EXPECT_EQ(ended, (std::vector<std::size_t>{1, 2, 0}));
+}
+
+TEST(JobSchedule, JobsThatCanNeverStartAreAnError) {
+  const std::vector<Job> jobs = {{"ok", [] { return std::string("x"); }},
+                                 {"waits forever", [] { return std::string("y"); }}};
+  JobSchedule schedule;
+  schedule.ready = [](std::size_t i) { return i == 0; };
+  try {
+    run_isolated(jobs, 2, /*timeout=*/30.0, {}, schedule);
+    FAIL() << "no error";
+  } catch (const std::logic_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("waits forever"));
+  }
 }
 
 }  // namespace
