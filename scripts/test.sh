@@ -38,7 +38,13 @@ if [ $normal -eq 1 ]; then
   build=${CROSSDYN_BUILD_DIR:-build-test}
   stamp "configure and build ($build, -j$jobs)"
   mkdir -p "$build"
-  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_WERROR=ON >"$build/configure.log" 2>&1 ||
+  # -g1 (line tables, enough for a backtrace) instead of RelWithDebInfo's -g:
+  # the same code, a third less compile time (tests/harness/
+  # test_validate_cli.cpp: 22.2 s of CPU at -O2 -g, 14.8 s at -O2 -g1,
+  # 2026-12-15), and the build is most of this pass.
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_WERROR=ON \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+    >"$build/configure.log" 2>&1 ||
     { cat "$build/configure.log"; exit 1; }
   grep -A20 "crossdyn configure summary" "$build/configure.log" | sed -n '1,12p' >&2
   cmake --build "$build" -j"$jobs"
