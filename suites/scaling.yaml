@@ -1,7 +1,7 @@
 # Cost against the arm's size, every engine (docs/performance.md, "Cost
 # against the arm's size"): one step (dt 1e-4 s) and one inverse-dynamics
 # call on generated arms of 2..64 equal links (`crossdyn model --links N`),
-# planar and spatial, each the fastest of 3 blocks of 200 calls; the report
+# planar and spatial, each the fastest of 5 blocks of 200 calls; the report
 # plots both log–log with the fitted exponent p of t ∝ N^p in the legend.
 # Timings are wall-clock figures of the machine: nothing here is checked,
 # and one job runs at a time so engines are timed side by side, not
@@ -14,7 +14,6 @@ models:
 timeout: 600
 jobs: 1
 engines:
-  - analytic:rk4
   - mujoco:euler
   - bullet:euler
   - bullet-f32:euler
@@ -28,4 +27,4 @@ scenarios:
     type: scaling
     links: [2, 4, 8, 16, 32, 64]
     steps: 200
-    repetitions: 3
+    repetitions: 5
