@@ -330,7 +330,8 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
     const ScenarioSpec* s;
     const SuiteModel* m;
     double dt;
-    double steps;  // duration / dt: the cost estimate that orders the queue
+    TrajectorySpec spec;  // what the reference follows, built once here
+    double steps;         // duration / dt: the cost estimate that orders the queue
   };
   using Key = std::pair<std::string, std::string>;  // (scenario, model)
   std::vector<Needed> needed;
@@ -338,8 +339,9 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
     for (const std::string& model : s.models)
       for (double dt : s.scenario->reference_dts()) {
         if (!wanted.count({&s, model})) continue;
-        const TrajectorySpec spec = s.scenario->reference_trajectory(suite.model(model), dt);
-        needed.push_back({&s, &suite.model(model), dt, spec.duration / dt});
+        TrajectorySpec spec = s.scenario->reference_trajectory(suite.model(model), dt);
+        const double steps = spec.duration / dt;
+        needed.push_back({&s, &suite.model(model), dt, std::move(spec), steps});
       }
   std::stable_sort(needed.begin(), needed.end(),
                    [](const Needed& a, const Needed& b) { return a.steps > b.steps; });
@@ -350,10 +352,8 @@ Json run_suite(const Suite& suite, const RunOptions& options) {
   for (const Needed& n : needed) {
     ++pending[{n.s->name, n.m->name}];
     queue.push_back(
-        {n.s->name + (several_models ? " on " + n.m->name : ""), [n, settings = suite.reference] {
-           return to_json(compute_reference(n.s->scenario->reference_trajectory(*n.m, n.dt), settings))
-               .dump();
-         }});
+        {n.s->name + (several_models ? " on " + n.m->name : ""),
+         [&n, settings = suite.reference] { return to_json(compute_reference(n.spec, settings)).dump(); }});
   }
   static const ReferenceSet kNoReferences;
   auto references_of = [&refs](const std::string& s, const std::string& m) -> const ReferenceSet& {

@@ -47,8 +47,7 @@ class Scaling final : public Scenario {
 
   Json run(const RunContext& ctx) const override {
     const bool planar_arms = planar(ctx.model);
-    std::vector<double> ns, step_s, inverse_s;
-    Json inverse_series = Json::array();
+    std::vector<double> ns, step_s, inverse_s;  // inverse_s: one per size while the engine offers it
     bool inverse_offered = true;
     std::string inverse_why;
     for (int n : links_) {
@@ -70,7 +69,6 @@ class Scaling final : public Scenario {
       const Capability& inv = engine->capabilities().inverse_dynamics;
       if (!inv.offered()) {
         inverse_offered = false, inverse_why = inv.how;
-        inverse_series.push_back(nullptr);
         continue;
       }
       const Eigen::VectorXd qd = Eigen::VectorXd::Constant(n, 0.5), qdd = Eigen::VectorXd::Constant(n, 1.0);
@@ -84,7 +82,6 @@ class Scaling final : public Scenario {
       if (!std::isfinite(sink))
         throw EngineError(engine->info().id() + ": non-finite inverse-dynamics torques");
       inverse_s.push_back(best);
-      inverse_series.push_back(best);
     }
     Json out{{"metrics", Json::object()}, {"unsupported", Json::object()}};
     out["metrics"]["step_cost_exponent"] = exponent(ns, step_s);
@@ -102,7 +99,11 @@ class Scaling final : public Scenario {
         {"clock", "std::chrono::steady_clock"},
         {"timed", "blocks of " + std::to_string(steps_) +
                       " steps (from rest, zero torque) or inverse-dynamics calls, per arm size"}};
-    out["series"] = {{"links", ns}, {"step_seconds", step_s}, {"inverse_seconds", inverse_series}};
+    // Null at every size when the engine offers no inverse dynamics.
+    out["series"] = {
+        {"links", ns},
+        {"step_seconds", step_s},
+        {"inverse_seconds", inverse_offered ? Json(inverse_s) : Json(std::vector<Json>(ns.size()))}};
     return out;
   }
 
