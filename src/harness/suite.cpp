@@ -231,7 +231,9 @@ Suite load_suite(const std::string& path) {
   suite.name = root["name"] ? r.text(root["name"], "name") : fs::path(path).stem().string();
   suite.models = read_models(r, root, path);
   if (root["timeout"]) suite.timeout = r.positive(root["timeout"], "timeout");
-  if (root["jobs"]) suite.jobs = static_cast<int>(r.number(root["jobs"], "jobs"));
+  // 0: one per core. 4096 is far past any machine this runs on, and keeps a
+  // typo from forking thousands of processes.
+  if (root["jobs"]) suite.jobs = r.whole(root["jobs"], "jobs", 0, 4096);
   if (root["reference"]) suite.reference = read_reference_settings(r, root["reference"]);
   if (root["baseline_factor"]) {
     suite.baseline_factor = r.number(root["baseline_factor"], "baseline_factor");

@@ -49,6 +49,15 @@ double Reader::positive(const YAML::Node& n, const std::string& field) const {
   return v;
 }
 
+int Reader::whole(const YAML::Node& n, const std::string& field, int lo, int hi) const {
+  const double v = number(n, field);
+  // Checked as a double first: casting one outside int's range (2e12, inf)
+  // to int is undefined behaviour (the suite fuzzer's find).
+  if (!(v >= lo && v <= hi) || v != std::floor(v))
+    fail(n, field, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+  return static_cast<int>(v);
+}
+
 std::vector<double> Reader::numbers(const YAML::Node& n, const std::string& field) const {
   if (!n.IsSequence()) fail(n, field, "must be a list of numbers");
   std::vector<double> v;
@@ -122,9 +131,7 @@ double ScenarioInput::positive(const std::string& key, double fallback) {
 int ScenarioInput::count(const std::string& key, int fallback) {
   const YAML::Node n = node(key);
   if (!n) return fallback;
-  const double v = reader_.positive(n, field(key));
-  if (v != std::floor(v) || v > 1e9) reader_.fail(n, field(key), "must be a whole number, at most 1e9");
-  return static_cast<int>(v);
+  return reader_.whole(n, field(key), 1, 1000000000);
 }
 
 std::uint64_t ScenarioInput::seed(const std::string& key, std::uint64_t fallback) {

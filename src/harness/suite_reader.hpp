@@ -34,6 +34,8 @@ struct Reader {
   void keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed) const;
   double number(const YAML::Node& n, const std::string& field) const;
   double positive(const YAML::Node& n, const std::string& field) const;
+  // A whole number in lo..hi (both at most 1e9, so the int is exact).
+  int whole(const YAML::Node& n, const std::string& field, int lo, int hi) const;
   std::vector<double> numbers(const YAML::Node& n, const std::string& field) const;
   std::string text(const YAML::Node& n, const std::string& field) const;
 };

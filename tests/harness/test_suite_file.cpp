@@ -161,6 +161,29 @@ TEST_F(SuiteFile, OptionalEngines) {
   EXPECT_THAT(error_of(good_with("  - analytic:rk4\n", "  - {id: analytic:rk4, optional: maybe}\n")),
               HasSubstr("s.yaml:4: engines[0].optional: must be true or false"));
 }
+// Whole-number fields are range-checked as doubles before the cast: the suite
+// fuzzer found `jobs: 2e12` (a float-to-int cast out of range, undefined
+// behaviour; tests/fuzz/regressions/suite_file/jobs-2e12.yaml).
+TEST_F(SuiteFile, WholeNumbersOutOfRange) {
+  for (const char* jobs : {"2e12", "-1", "1.5", "4097"})
+    EXPECT_THAT(error_of(good_with("engines:", std::string("jobs: ") + jobs + "\nengines:")),
+                HasSubstr("s.yaml:3: jobs: must be a whole number from 0 to 4096"))
+        << jobs;
+  EXPECT_THAT(error_of(good_with("engines:", "jobs: .inf\nengines:")),
+              HasSubstr("s.yaml:3: jobs: must be finite"));
+  EXPECT_EQ(load_suite(write(good_with("engines:", "jobs: 4096\nengines:"))).jobs, 4096);
+  EXPECT_EQ(load_suite(write(good_with("engines:", "jobs: 0\nengines:"))).jobs, 0);
+  const std::string inverse =
+      "model: MODEL\nengines: [analytic:rk4]\nscenarios:\n"
+      "  - {name: id, type: inverse_dynamics, states: STATES}\n";
+  for (const char* states : {"2e12", "0", "2.5", "-3"}) {
+    std::string text = inverse;
+    text.replace(text.find("STATES"), 6, states);
+    EXPECT_THAT(error_of(text), HasSubstr("s.yaml:4: scenarios.id.states: must be a whole number from 1 to "
+                                          "1000000000"))
+        << states;
+  }
+}
 TEST_F(SuiteFile, UnreadableFile) { EXPECT_THROW(load_suite("/nonexistent/suite.yaml"), InputError); }
 
 // ---- several models -------------------------------------------------------
