@@ -20,7 +20,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // First byte of a child's message: what kind of result follows.
-constexpr char kOk = 'O', kError = 'E', kUnsupported = 'U';
+constexpr char kMessageOk = 'O', kMessageError = 'E', kMessageUnsupported = 'U';
 
 void write_all(int fd, const std::string& data) {
   std::size_t done = 0;
@@ -54,13 +54,13 @@ struct Running {
   ::dup2(STDERR_FILENO, STDOUT_FILENO);
   std::string message;
   try {
-    message = kOk + job.run();
+    message = kMessageOk + job.run();
   } catch (const Unsupported& e) {
-    message = kUnsupported + std::string(e.what());
+    message = kMessageUnsupported + std::string(e.what());
   } catch (const std::exception& e) {
-    message = kError + std::string(e.what());
+    message = kMessageError + std::string(e.what());
   } catch (...) {
-    message = kError + std::string("unknown exception");
+    message = kMessageError + std::string("unknown exception");
   }
   write_all(fd, message);
   ::close(fd);
@@ -86,11 +86,12 @@ void finish(Running& r, JobOutcome& out) {
   } else if (r.data.empty()) {
     out.status = JobOutcome::Status::crashed;
     out.reason = "ended without a result";
-  } else if (r.data[0] == kOk) {
+  } else if (r.data[0] == kMessageOk) {
     out.status = JobOutcome::Status::ok;
     out.output = r.data.substr(1);
   } else {
-    out.status = r.data[0] == kUnsupported ? JobOutcome::Status::unsupported : JobOutcome::Status::error;
+    out.status =
+        r.data[0] == kMessageUnsupported ? JobOutcome::Status::unsupported : JobOutcome::Status::error;
     out.reason = r.data.substr(1);
   }
 }

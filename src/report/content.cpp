@@ -20,17 +20,12 @@ std::vector<std::pair<std::string, Json>> object_items(const Json& j, const char
   return out;
 }
 
-std::string str(const Json& j, const char* key, const std::string& fallback = "") {
-  if (!j.is_object() || !j.contains(key) || j[key].is_null()) return fallback;
-  return j[key].is_string() ? j[key].get<std::string>() : brief(j[key]);
-}
-
 double number_of(const Json& v) { return v.is_number() ? v.get<double>() : NAN; }
 
 // The unit a scenario entry declares for one of its metrics or parameters.
 std::string unit_in(const Json& sc, const std::string& key) {
   for (const Json& m : sc.value("metric_info", Json::array()))
-    if (str(m, "name") == key) return str(m, "unit");
+    if (field_text(m, "name") == key) return field_text(m, "unit");
   const Json units = sc.value("param_units", Json::object());
   return units.contains(key) && units[key].is_string() ? units[key].get<std::string>() : "";
 }
@@ -42,26 +37,26 @@ std::string with_unit(const std::string& key, const std::string& unit) {
 // The scenario entry `name` of `model` ("" matches any), or an empty object.
 Json entry_of(const Json& r, const std::string& name, const std::string& model) {
   for (const Json& sc : r["scenarios"])
-    if (str(sc, "name") == name && (model.empty() || str(sc, "model") == model)) return sc;
+    if (field_text(sc, "name") == name && (model.empty() || field_text(sc, "model") == model)) return sc;
   return Json::object();
 }
 
 std::vector<std::string> model_names(const Json& r) {
   std::vector<std::string> out;
-  for (const Json& m : r["models"]) out.push_back(str(m, "name"));
+  for (const Json& m : r["models"]) out.push_back(field_text(m, "name"));
   return out;
 }
 
 // ---- summary ----------------------------------------------------------------
 
 std::string check_line(const Json& c, bool several) {
-  std::string line = str(c, "status") + ": " + str(c, "engine") + " · " +
-                     (several ? str(c, "model") + " · " : std::string()) + str(c, "scenario") + " · " +
-                     str(c, "metric");
+  std::string line = field_text(c, "status") + ": " + field_text(c, "engine") + " · " +
+                     (several ? field_text(c, "model") + " · " : std::string()) + field_text(c, "scenario") +
+                     " · " + field_text(c, "metric");
   if (!c.value("threshold", Json()).is_null())
     line += " = " + short_number(c.value("measured", Json())) + " (threshold " +
             short_number(c["threshold"]) + ")";
-  if (!str(c, "reason").empty()) line += " — " + str(c, "reason");
+  if (!field_text(c, "reason").empty()) line += " — " + field_text(c, "reason");
   return line;
 }
 
@@ -70,7 +65,7 @@ void summary(Document& doc, const Json& r) {
   const bool several = several_models(r);
   std::vector<std::string> bad;
   for (const Json& c : r["checks"]) {
-    const std::string status = str(c, "status");
+    const std::string status = field_text(c, "status");
     if (status == "fail" || status == "unresolved") bad.push_back(check_line(c, several));
   }
   if (!bad.empty()) {
@@ -91,16 +86,16 @@ void summary(Document& doc, const Json& r) {
 void model_checks(Document& doc, const Json& r, const std::string& model, bool several) {
   doc.heading(3, several ? "Checks on " + model : "Checks");
   std::vector<std::string> engines;
-  for (const Json& e : r["engines"]) engines.push_back(str(e, "label"));
+  for (const Json& e : r["engines"]) engines.push_back(field_text(e, "label"));
   std::vector<std::pair<std::string, std::string>> columns;  // (scenario, metric)
   std::vector<const Json*> checks;
   for (const Json& c : r["checks"]) {
-    if (c.contains("model") && str(c, "model") != model) continue;
+    if (c.contains("model") && field_text(c, "model") != model) continue;
     checks.push_back(&c);
-    const std::string engine = str(c, "engine");
+    const std::string engine = field_text(c, "engine");
     if (std::find(engines.begin(), engines.end(), engine) == engines.end()) engines.push_back(engine);
-    if (str(c, "metric") == "completed") continue;
-    const std::pair<std::string, std::string> col{str(c, "scenario"), str(c, "metric")};
+    if (field_text(c, "metric") == "completed") continue;
+    const std::pair<std::string, std::string> col{field_text(c, "scenario"), field_text(c, "metric")};
     if (std::find(columns.begin(), columns.end(), col) == columns.end()) columns.push_back(col);
   }
   Table t;
@@ -113,20 +108,22 @@ void model_checks(Document& doc, const Json& r, const std::string& model, bool s
     std::string why;
     std::vector<Cell> cells(columns.size(), Cell{""});
     for (const Json* c : checks) {
-      if (str(*c, "engine") != e) continue;
-      const std::string status = str(*c, "status");
-      if (str(*c, "metric") == "completed") {
+      if (field_text(*c, "engine") != e) continue;
+      const std::string status = field_text(*c, "status");
+      if (field_text(*c, "metric") == "completed") {
         ++runs;
         done += status == "pass";
         if (status == "fail")
-          ++failed, why += (why.empty() ? "" : "; ") + str(*c, "scenario") + ": " + str(*c, "reason");
+          ++failed,
+              why += (why.empty() ? "" : "; ") + field_text(*c, "scenario") + ": " + field_text(*c, "reason");
         continue;
       }
-      const auto it =
-          std::find(columns.begin(), columns.end(), std::pair{str(*c, "scenario"), str(*c, "metric")});
+      const auto it = std::find(columns.begin(), columns.end(),
+                                std::pair{field_text(*c, "scenario"), field_text(*c, "metric")});
       const std::string text = short_number(c->value("measured", Json())) + " / ≤ " +
                                short_number(c->value("threshold", Json())) + " " + status;
-      cells[static_cast<std::size_t>(it - columns.begin())] = {text, mark_of(status), str(*c, "reason")};
+      cells[static_cast<std::size_t>(it - columns.begin())] = {text, mark_of(status),
+                                                               field_text(*c, "reason")};
     }
     if (runs == 0) continue;
     row.push_back({std::to_string(done) + "/" + std::to_string(runs),
@@ -161,21 +158,21 @@ void setup(Document& doc, const Json& r) {
       // An engine that refused the arm (unsupported) or is allowed to be
       // missing is greyed; one that failed to start, or is missing without
       // leave, is a failure.
-      const std::string status = str(e, "status", "missing");
+      const std::string status = field_text(e, "status", "missing");
       const bool excused =
           status == "unsupported" || (status == "missing" && e.value("missing_allowed", false));
-      engines.rows.push_back(
-          {{str(e, "label")}, {status + ": " + str(e, "reason"), excused ? Mark::skip : Mark::fail}});
+      engines.rows.push_back({{field_text(e, "label")},
+                              {status + ": " + field_text(e, "reason"), excused ? Mark::skip : Mark::fail}});
       continue;
     }
-    engines.rows.push_back({{str(e, "label")},
-                            {str(info, "library")},
-                            {str(info, "version")},
-                            {str(info, "precision")},
-                            {str(info, "coordinates")},
-                            {str(info, "integrator")},
-                            {str(info, "integrator_order")},
-                            {str(info, "matched_integrator", "none")},
+    engines.rows.push_back({{field_text(e, "label")},
+                            {field_text(info, "library")},
+                            {field_text(info, "version")},
+                            {field_text(info, "precision")},
+                            {field_text(info, "coordinates")},
+                            {field_text(info, "integrator")},
+                            {field_text(info, "integrator_order")},
+                            {field_text(info, "matched_integrator", "none")},
                             {e.value("options", Json::object()).empty() ? "" : brief(e["options"])}});
     for (const auto& [key, value] : object_items(e, "capabilities"))
       if (std::find(caps_keys.begin(), caps_keys.end(), key) == caps_keys.end()) caps_keys.push_back(key);
@@ -193,11 +190,11 @@ void setup(Document& doc, const Json& r) {
     for (const std::string& k : caps_keys) caps.header.push_back(k);
     for (const Json& e : r["engines"]) {
       if (!e.value("available", false)) continue;
-      std::vector<Cell> row{{str(e, "label")}};
+      std::vector<Cell> row{{field_text(e, "label")}};
       for (const std::string& k : caps_keys) {
         const Json c = e["capabilities"].value(k, Json::object());
-        const std::string support = str(c, "support", "—");
-        row.push_back({support, support == "none" ? Mark::na : Mark::none, str(c, "how")});
+        const std::string support = field_text(c, "support", "—");
+        row.push_back({support, support == "none" ? Mark::na : Mark::none, field_text(c, "how")});
       }
       caps.rows.push_back(row);
     }
@@ -234,10 +231,11 @@ void model_table(Document& doc, const Json& m) {
   for (const Json& l : links) axes += (axes.empty() ? "" : ", ") + axis_text(l.value("axis", Json()));
   const bool planar = m.value("planar", true);
   doc.paragraph(
-      "Arm " + str(m, "name") + " (" + str(m, "file") + "): " + std::to_string(links.size()) + " links, " +
+      "Arm " + field_text(m, "name") + " (" + field_text(m, "file") + "): " + std::to_string(links.size()) +
+      " links, " +
       (planar ? "revolute joints about +z, moving in the x-y plane."
               : "spatial: joint axes " + axes + " (each in its link's frame).") +
-      " Gravity " + str(m, "gravity") + " m/s². Energy scale " +
+      " Gravity " + field_text(m, "gravity") + " m/s². Energy scale " +
       short_number(m.value("energy_scale", Json())) +
       " J (potential energy of the arm pointing straight up; drifts are relative to it unless a figure "
       "says otherwise).");
@@ -272,8 +270,9 @@ void model_starts(Document& doc, const Json& r, const std::string& model) {
   std::vector<std::string> lines;
   for (const Json& e : r["engines"])
     for (const Json& b : e.value("by_model", Json::array()))
-      if (str(b, "model") == model && str(b, "status") != "ok" && e.value("available", false))
-        lines.push_back(str(e, "label") + ": " + str(b, "status") + " — " + str(b, "reason"));
+      if (field_text(b, "model") == model && field_text(b, "status") != "ok" && e.value("available", false))
+        lines.push_back(field_text(e, "label") + ": " + field_text(b, "status") + " — " +
+                        field_text(b, "reason"));
   if (lines.empty()) return;
   doc.paragraph("Engines that did not start on " + model + ":");
   doc.list(lines);
@@ -283,7 +282,8 @@ void model_starts(Document& doc, const Json& r, const std::string& model) {
 void at_a_glance(Document& doc, const Json& r, const std::string& model) {
   std::vector<const Json*> entries;
   for (const Json& sc : r["scenarios"])
-    if (str(sc, "model", model) == model && !str(sc, "headline").empty()) entries.push_back(&sc);
+    if (field_text(sc, "model", model) == model && !field_text(sc, "headline").empty())
+      entries.push_back(&sc);
   if (entries.empty()) return;
   doc.heading(3, "At a glance");
   doc.paragraph(
@@ -292,28 +292,29 @@ void at_a_glance(Document& doc, const Json& r, const std::string& model) {
   Table t;
   t.header = {"engine"};
   for (const Json* sc : entries) {
-    const std::string h = str(*sc, "headline");
-    t.header.push_back(str(*sc, "name") + ": " + with_unit(h, unit_in(*sc, h)));
+    const std::string h = field_text(*sc, "headline");
+    t.header.push_back(field_text(*sc, "name") + ": " + with_unit(h, unit_in(*sc, h)));
   }
   for (const Json& e : r["engines"]) {
-    const std::string label = str(e, "label");
+    const std::string label = field_text(e, "label");
     std::vector<Cell> row{{label}};
     bool any = false;
     for (const Json* sc : entries) {
-      const std::string h = str(*sc, "headline");
+      const std::string h = field_text(*sc, "headline");
       Cell cell{"—"};
       for (const Json& run : (*sc)["runs"]) {
-        if (str(run, "engine") != label) continue;
+        if (field_text(run, "engine") != label) continue;
         any = true;
         const Json metrics = run.value("metrics", Json::object()),
                    unsupported = run.value("unsupported", Json::object());
-        if (str(run, "status") != "ok")
-          cell = {str(run, "status"),
-                  str(run, "status") == "unsupported" || str(run, "status") == "missing" ? Mark::skip
-                                                                                         : Mark::fail,
-                  str(run, "reason")};
+        if (field_text(run, "status") != "ok")
+          cell = {field_text(run, "status"),
+                  field_text(run, "status") == "unsupported" || field_text(run, "status") == "missing"
+                      ? Mark::skip
+                      : Mark::fail,
+                  field_text(run, "reason")};
         else if (unsupported.contains(h))
-          cell = {"n/a", Mark::na, str(unsupported, h.c_str())};
+          cell = {"n/a", Mark::na, field_text(unsupported, h.c_str())};
         else if (metrics.contains(h))
           cell = {short_number(metrics[h])};
       }
@@ -338,11 +339,11 @@ std::string params_text(const Json& sc) {
 }
 
 Cell status_cell(const Json& run) {
-  const std::string status = str(run, "status");
+  const std::string status = field_text(run, "status");
   return {status,
           status == "ok" ? Mark::none
                          : (status == "unsupported" || status == "missing" ? Mark::skip : Mark::fail),
-          str(run, "reason")};
+          field_text(run, "reason")};
 }
 
 // Columns from the entry's "table" spec: "m" or "m (m2)" per cell.
@@ -350,16 +351,16 @@ Table spec_table(const Json& sc) {
   Table t;
   t.header = {"engine", "status"};
   const Json spec = sc["table"];
-  for (const Json& col : spec) t.header.push_back(str(col, "title"));
+  for (const Json& col : spec) t.header.push_back(field_text(col, "title"));
   for (const Json& run : sc["runs"]) {
-    std::vector<Cell> row{{str(run, "engine")}, status_cell(run)};
+    std::vector<Cell> row{{field_text(run, "engine")}, status_cell(run)};
     const Json metrics = run.value("metrics", Json::object()),
                unsupported = run.value("unsupported", Json::object());
     for (const Json& col : spec) {
       const Json ms = col.value("metrics", Json::array());
       const std::string first = ms.empty() ? "" : ms[0].get<std::string>();
       if (unsupported.contains(first))
-        row.push_back({"n/a", Mark::na, str(unsupported, first.c_str())});
+        row.push_back({"n/a", Mark::na, field_text(unsupported, first.c_str())});
       else if (metrics.contains(first)) {
         std::string text = short_number(metrics[first]);
         for (std::size_t k = 1; k < ms.size(); ++k)
@@ -384,19 +385,20 @@ Table metrics_table(const Json& sc) {
         if (std::find(seen.begin(), seen.end(), key) == seen.end()) seen.push_back(key);
   std::vector<std::string> keys;
   for (const Json& m : sc.value("metric_info", Json::array()))
-    if (std::find(seen.begin(), seen.end(), str(m, "name")) != seen.end()) keys.push_back(str(m, "name"));
+    if (std::find(seen.begin(), seen.end(), field_text(m, "name")) != seen.end())
+      keys.push_back(field_text(m, "name"));
   for (const std::string& k : seen)
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
   Table t;
   t.header = {"engine", "status"};
   for (const std::string& k : keys) t.header.push_back(with_unit(k, unit_in(sc, k)));
   for (const Json& run : sc["runs"]) {
-    std::vector<Cell> row{{str(run, "engine")}, status_cell(run)};
+    std::vector<Cell> row{{field_text(run, "engine")}, status_cell(run)};
     const Json metrics = run.value("metrics", Json::object()),
                unsupported = run.value("unsupported", Json::object());
     for (const std::string& k : keys) {
       if (unsupported.contains(k))
-        row.push_back({"n/a", Mark::na, str(unsupported, k.c_str())});
+        row.push_back({"n/a", Mark::na, field_text(unsupported, k.c_str())});
       else if (metrics.contains(k))
         row.push_back({short_number(metrics[k])});
       else
@@ -411,9 +413,9 @@ Table metrics_table(const Json& sc) {
 std::vector<std::string> notes(const Json& sc) {
   std::vector<std::string> out;
   for (const Json& run : sc["runs"]) {
-    const std::string e = str(run, "engine");
-    if (str(run, "status") != "ok" && !str(run, "reason").empty())
-      out.push_back(e + ": " + str(run, "status") + " — " + str(run, "reason"));
+    const std::string e = field_text(run, "engine");
+    if (field_text(run, "status") != "ok" && !field_text(run, "reason").empty())
+      out.push_back(e + ": " + field_text(run, "status") + " — " + field_text(run, "reason"));
     std::map<std::string, std::vector<std::string>> by_reason;
     for (const auto& [key, value] : object_items(run, "unsupported"))
       by_reason[value.is_string() ? value.get<std::string>() : value.dump()].push_back(key);
@@ -457,14 +459,15 @@ std::vector<NamedFigure> figure_blocks(const ScenarioFigures& figures) {
 
 // The entry of `type` on the first model whose figure `name` the overview shows.
 bool is_headline(const Json& r, const Json& sc, const std::string& name) {
-  const std::string first = r["models"].empty() ? "" : str(r["models"][0], "name");
-  if (str(sc, "model", first) != first) return false;
-  const std::string type = str(sc.value("params", Json::object()), "type");
+  const std::string first = r["models"].empty() ? "" : field_text(r["models"][0], "name");
+  if (field_text(sc, "model", first) != first) return false;
+  const std::string type = field_text(sc.value("params", Json::object()), "type");
   for (const auto& [t, n] : headline_figures())
     if (t == type && n == name) {
       // Only the first entry of that type on the first model.
       for (const Json& other : r["scenarios"])
-        if (str(other, "model", first) == first && str(other.value("params", Json::object()), "type") == type)
+        if (field_text(other, "model", first) == first &&
+            field_text(other.value("params", Json::object()), "type") == type)
           return &other == &sc;
     }
   return false;
@@ -473,9 +476,11 @@ bool is_headline(const Json& r, const Json& sc, const std::string& name) {
 void overview(Document& doc, const Json& r, const std::vector<ScenarioFigures>& figures) {
   doc.heading(2, "Overview");
   const Json& s = r["summary"];
-  doc.paragraph("Checks: " + str(s, "pass", "0") + " pass, " + str(s, "fail", "0") + " fail, " +
-                str(s, "unresolved", "0") + " unresolved, " + str(s, "skip", "0") + " skip" +
-                (str(s, "missing", "0") != "0" ? ", " + str(s, "missing") + " missing (allowed)" : "") + ".");
+  doc.paragraph(
+      "Checks: " + field_text(s, "pass", "0") + " pass, " + field_text(s, "fail", "0") + " fail, " +
+      field_text(s, "unresolved", "0") + " unresolved, " + field_text(s, "skip", "0") + " skip" +
+      (field_text(s, "missing", "0") != "0" ? ", " + field_text(s, "missing") + " missing (allowed)" : "") +
+      ".");
   doc.paragraph(
       "Each cell is an engine's worst verdict on that scenario" +
       std::string(several_models(r) ? " and model" : "") +
@@ -488,7 +493,8 @@ void overview(Document& doc, const Json& r, const std::vector<ScenarioFigures>& 
   for (const auto& [type, name] : headline_figures())
     for (std::size_t i = 0; i < r["scenarios"].size() && i < figures.size(); ++i) {
       const Json& sc = r["scenarios"][i];
-      if (str(sc.value("params", Json::object()), "type") != type || !is_headline(r, sc, name)) continue;
+      if (field_text(sc.value("params", Json::object()), "type") != type || !is_headline(r, sc, name))
+        continue;
       for (const NamedFigure& f : figure_blocks(figures[i]))
         if (f.name == name) {
           if (!heading) doc.heading(3, "Headline plots"), heading = true;
@@ -515,7 +521,7 @@ void scenario_section(Document& doc, const Json& r, const Json& sc, const Scenar
         refs += ", " + short_number(ref["self_tip_error"]) + " m at the tip";
       refs += " (tolerance " + short_number(ref.value("tolerance", Json())) + ")";
     }
-    doc.paragraph("Reference (" + str(sc["references"][0], "engine", "analytic") + "): " + refs + ".");
+    doc.paragraph("Reference (" + field_text(sc["references"][0], "engine", "analytic") + "): " + refs + ".");
   }
   doc.table(sc.contains("table") && sc["table"].is_array() ? spec_table(sc) : metrics_table(sc));
   if (const auto n = notes(sc); !n.empty()) doc.list(n);
@@ -532,7 +538,7 @@ void scenario_section(Document& doc, const Json& r, const Json& sc, const Scenar
 }
 
 void model_section(Document& doc, const Json& r, const Json& m, const std::vector<ScenarioFigures>& figures) {
-  const std::string model = str(m, "name");
+  const std::string model = field_text(m, "name");
   const bool several = several_models(r);
   doc.heading(2, "Model " + model);
   model_table(doc, m);
@@ -541,7 +547,7 @@ void model_section(Document& doc, const Json& r, const Json& m, const std::vecto
   model_checks(doc, r, model, several);
   for (std::size_t i = 0; i < r["scenarios"].size(); ++i) {
     const Json& sc = r["scenarios"][i];
-    if (str(sc, "model", model) != model) continue;
+    if (field_text(sc, "model", model) != model) continue;
     scenario_section(doc, r, sc, i < figures.size() ? &figures[i] : nullptr);
   }
 }
@@ -555,15 +561,16 @@ void reproducibility(Document& doc, const Json& r, const RenderInfo& info) {
   std::vector<std::string> seeds;
   for (const Json& e : r["engines"]) {
     if (!e.contains("info")) continue;
-    versions.insert(str(e["info"], "library") + " " + str(e["info"], "version") + " (" +
-                    str(e["info"], "precision") + ")");
+    versions.insert(field_text(e["info"], "library") + " " + field_text(e["info"], "version") + " (" +
+                    field_text(e["info"], "precision") + ")");
     for (const Json& s : e["info"].value("settings", Json::array()))
-      if (str(s, "name").find("seed") != std::string::npos)
-        seeds.push_back(str(e, "label") + " " + str(s, "name") + " = " + str(s, "value"));
+      if (field_text(s, "name").find("seed") != std::string::npos)
+        seeds.push_back(field_text(e, "label") + " " + field_text(s, "name") + " = " +
+                        field_text(s, "value"));
   }
   for (const Json& sc : r["scenarios"])
     if (sc.contains("params") && sc["params"].contains("seed"))
-      seeds.insert(seeds.begin(), str(sc, "name") + " seed = " + brief(sc["params"]["seed"]));
+      seeds.insert(seeds.begin(), field_text(sc, "name") + " seed = " + brief(sc["params"]["seed"]));
   std::string v;
   for (const std::string& s : versions) v += (v.empty() ? "" : ", ") + s;
   std::string sd;
@@ -571,27 +578,27 @@ void reproducibility(Document& doc, const Json& r, const RenderInfo& info) {
   Table t;
   t.header = {"item", "value"};
   auto add = [&t](const std::string& k, const std::string& val) { t.rows.push_back({{k}, {val}}); };
-  add("crossdyn version (git describe)", str(p, "crossdyn_version"));
-  add("compiler", str(p, "compiler"));
-  add("C++ flags", str(p, "cxx_flags"));
-  add("build type", str(p, "build_type"));
+  add("crossdyn version (git describe)", field_text(p, "crossdyn_version"));
+  add("compiler", field_text(p, "compiler"));
+  add("C++ flags", field_text(p, "cxx_flags"));
+  add("build type", field_text(p, "build_type"));
   add("engine libraries", v);
-  add("suite file", str(p, "suite_file"));
-  add("suite SHA-1", str(p, "suite_sha1"));
+  add("suite file", field_text(p, "suite_file"));
+  add("suite SHA-1", field_text(p, "suite_sha1"));
   std::string files;
-  for (const Json& m : r["models"]) files += (files.empty() ? "" : ", ") + str(m, "file");
+  for (const Json& m : r["models"]) files += (files.empty() ? "" : ", ") + field_text(m, "file");
   add(several_models(r) ? "model files" : "model file", files);
   add("seeds", sd.empty() ? "none" : sd);
-  add("machine", str(p, "machine") + ", host " + str(p, "host") + ", " + str(p, "cores") + " cores, " +
-                     str(p, "parallel_jobs") + " parallel jobs");
-  add("date (UTC)", str(p, "date"));
-  add("command", str(p, "command"));
-  add("results", info.results_source + " (format " + str(r, "format") + ")");
+  add("machine", field_text(p, "machine") + ", host " + field_text(p, "host") + ", " +
+                     field_text(p, "cores") + " cores, " + field_text(p, "parallel_jobs") + " parallel jobs");
+  add("date (UTC)", field_text(p, "date"));
+  add("command", field_text(p, "command"));
+  add("results", info.results_source + " (format " + field_text(r, "format") + ")");
   add("report command", info.report_command);
   add("plots drawn by", info.gnuplot_version);
   doc.table(t);
   doc.paragraph("To run the same suite again (from the repository root, with the same build):");
-  doc.code(str(p, "command"));
+  doc.code(field_text(p, "command"));
   doc.paragraph(
       "To check that a run repeats, run it again into another directory (any --jobs), strip both with "
       "'crossdyn merge DIR --strip-volatile --out DIR.stripped' and compare the two results.json with cmp: "
@@ -610,22 +617,22 @@ bool several_models(const Json& results) {
 }
 
 std::string scenario_label(const Json& results, const Json& scenario) {
-  const std::string name = str(scenario, "name", "scenario");
-  return several_models(results) ? name + " on " + str(scenario, "model") : name;
+  const std::string name = field_text(scenario, "name", "scenario");
+  return several_models(results) ? name + " on " + field_text(scenario, "model") : name;
 }
 
 Document build_document(const Json& results, const std::vector<ScenarioFigures>& figures,
                         const RenderInfo& info) {
   Document doc;
-  doc.title = "crossdyn report: suite " + str(results["suite"], "name");
+  doc.title = "crossdyn report: suite " + field_text(results["suite"], "name");
   doc.heading(1, doc.title);
   const Json& p = results["provenance"];
   std::string arms;
   for (const std::string& m : model_names(results)) arms += (arms.empty() ? "" : ", ") + m;
   doc.paragraph("Engines cross-validated against the analytic model of the arm" +
-                std::string(several_models(results) ? "s " : " ") + arms + ". Suite " + str(p, "suite_file") +
-                " (SHA-1 " + str(p, "suite_sha1") + "), crossdyn " + str(p, "crossdyn_version") + ", run " +
-                str(p, "date") + ".");
+                std::string(several_models(results) ? "s " : " ") + arms + ". Suite " +
+                field_text(p, "suite_file") + " (SHA-1 " + field_text(p, "suite_sha1") + "), crossdyn " +
+                field_text(p, "crossdyn_version") + ", run " + field_text(p, "date") + ".");
   overview(doc, results, figures);
   summary(doc, results);
   setup(doc, results);

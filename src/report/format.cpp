@@ -50,6 +50,11 @@ std::string brief(const Json& v) {
   return short_number(v);
 }
 
+std::string field_text(const Json& j, const char* key, const std::string& fallback) {
+  if (!j.is_object() || !j.contains(key) || j[key].is_null()) return fallback;
+  return j[key].is_string() ? j[key].get<std::string>() : brief(j[key]);
+}
+
 std::string file_stem(const std::string& name) {
   std::string s;
   for (char c : name) {

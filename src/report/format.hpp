@@ -16,6 +16,9 @@ std::string short_number(double v);
 std::string exact_number(double v);
 // A JSON value as one line of text: strings bare, numbers short, arrays "[a, b]".
 std::string brief(const Json& v);
+// j[key] as text: a string bare, anything else brief(); `fallback` when j is
+// not an object or has no such key (or it is null).
+std::string field_text(const Json& j, const char* key, const std::string& fallback = "");
 // A name safe in a file name: [A-Za-z0-9._-], everything else '_'; at most 96
 // characters (a longer one: its first 80 and a hash of the whole).
 std::string file_stem(const std::string& name);

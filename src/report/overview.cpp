@@ -8,11 +8,6 @@
 namespace crossdyn::report {
 namespace {
 
-std::string str(const Json& j, const char* key, const std::string& fallback = "") {
-  if (!j.is_object() || !j.contains(key) || j[key].is_null()) return fallback;
-  return j[key].is_string() ? j[key].get<std::string>() : brief(j[key]);
-}
-
 bool several(const Json& r) { return r.contains("models") && r["models"].size() > 1; }
 
 // Worse first: a failure, then a pass the reference cannot resolve, then a
@@ -35,9 +30,9 @@ double closeness(const Json& c) {
 }  // namespace
 
 std::string scenario_heading(const Json& r, const Json& sc) {
-  const std::string name = str(sc, "name", "scenario");
-  const std::string label = several(r) ? name + " on " + str(sc, "model") : name;
-  return label + " (" + str(sc.value("params", Json::object()), "type") + ")";
+  const std::string name = field_text(sc, "name", "scenario");
+  const std::string label = several(r) ? name + " on " + field_text(sc, "model") : name;
+  return label + " (" + field_text(sc.value("params", Json::object()), "type") + ")";
 }
 
 Table verdict_matrix(const Json& r) {
@@ -46,24 +41,25 @@ Table verdict_matrix(const Json& r) {
   t.header = {"engine"};
   const bool many = several(r);
   for (const Json& sc : r["scenarios"])
-    t.header.push_back(many ? str(sc, "name") + " · " + str(sc, "model") : str(sc, "name"));
+    t.header.push_back(many ? field_text(sc, "name") + " · " + field_text(sc, "model")
+                            : field_text(sc, "name"));
   for (const Json& e : r["engines"]) {
-    const std::string label = str(e, "label");
+    const std::string label = field_text(e, "label");
     std::vector<Cell> row{{label}};
     bool any = false;
     for (const Json& sc : r["scenarios"]) {
       const Json* worst = nullptr;
       int checks = 0;
       for (const Json& c : r["checks"]) {
-        if (str(c, "engine") != label || str(c, "scenario") != str(sc, "name") ||
-            (c.contains("model") && str(c, "model") != str(sc, "model")))
+        if (field_text(c, "engine") != label || field_text(c, "scenario") != field_text(sc, "name") ||
+            (c.contains("model") && field_text(c, "model") != field_text(sc, "model")))
           continue;
         ++checks;
         if (!worst) {
           worst = &c;
           continue;
         }
-        const int a = rank(str(c, "status")), b = rank(str(*worst, "status"));
+        const int a = rank(field_text(c, "status")), b = rank(field_text(*worst, "status"));
         if (a > b || (a == b && closeness(c) > closeness(*worst))) worst = &c;
       }
       if (!worst) {
@@ -71,7 +67,7 @@ Table verdict_matrix(const Json& r) {
         continue;
       }
       any = true;
-      const std::string status = str(*worst, "status"), metric = str(*worst, "metric");
+      const std::string status = field_text(*worst, "status"), metric = field_text(*worst, "metric");
       std::string text, note;
       if (closeness(*worst) >= 0) {
         text = short_number(worst->value("measured", Json())) + " / " +
@@ -84,7 +80,7 @@ Table verdict_matrix(const Json& r) {
         text = status == "pass" ? "ran" : status;
         note = status + ": " + metric;
       }
-      if (!str(*worst, "reason").empty()) note += " — " + str(*worst, "reason");
+      if (!field_text(*worst, "reason").empty()) note += " — " + field_text(*worst, "reason");
       row.push_back({text, mark_of(status), note, scenario_heading(r, sc)});
     }
     if (any) t.rows.push_back(row);
@@ -108,8 +104,8 @@ Table defaults_table(const Json& r) {
   std::vector<std::string> names;
   for (const Json* e : engines)
     for (const Json& s : (*e)["info"]["settings"])
-      if (std::find(names.begin(), names.end(), str(s, "name")) == names.end())
-        names.push_back(str(s, "name"));
+      if (std::find(names.begin(), names.end(), field_text(s, "name")) == names.end())
+        names.push_back(field_text(s, "name"));
   std::vector<std::vector<Cell>> changed, same;
   for (const std::string& name : names) {
     std::vector<Cell> row{{name}};
@@ -117,13 +113,14 @@ Table defaults_table(const Json& r) {
     for (const Json* e : engines) {
       Cell cell{"—", Mark::na, "not a setting of this engine"};
       for (const Json& s : (*e)["info"]["settings"]) {
-        if (str(s, "name") != name) continue;
-        const std::string used = tidy_numbers(str(s, "value")), def = tidy_numbers(str(s, "engine_default"));
-        const bool over =
-            overridden_by_value(str(s, "value"), str(s, "engine_default"), s.value("overridden", false));
+        if (field_text(s, "name") != name) continue;
+        const std::string used = tidy_numbers(field_text(s, "value")),
+                          def = tidy_numbers(field_text(s, "engine_default"));
+        const bool over = overridden_by_value(field_text(s, "value"), field_text(s, "engine_default"),
+                                              s.value("overridden", false));
         any |= over;
-        cell = over ? Cell{used + " (default " + def + ")", Mark::overridden, str(s, "note")}
-                    : Cell{used, Mark::none, str(s, "note")};
+        cell = over ? Cell{used + " (default " + def + ")", Mark::overridden, field_text(s, "note")}
+                    : Cell{used, Mark::none, field_text(s, "note")};
       }
       row.push_back(cell);
     }
@@ -131,7 +128,7 @@ Table defaults_table(const Json& r) {
   }
   Table t;
   t.header = {"setting"};
-  for (const Json* e : engines) t.header.push_back(str(*e, "label"));
+  for (const Json* e : engines) t.header.push_back(field_text(*e, "label"));
   t.rows = changed;
   t.rows.insert(t.rows.end(), same.begin(), same.end());
   return t;

@@ -79,15 +79,15 @@ constexpr double kMassTol = 3e-13, kTorqueTol = 5e-14, kForwardTol = 2e-13;
 
 enum class Shape { planar, spatial };
 
-struct Case {
+struct FastCase {
   Shape shape;
   int links;
 };
 
-class FastDynamicsVsLagrangian : public ::testing::TestWithParam<Case> {};
+class FastDynamicsVsLagrangian : public ::testing::TestWithParam<FastCase> {};
 
 TEST_P(FastDynamicsVsLagrangian, AgreeToRoundOff) {
-  const Case c = GetParam();
+  const FastCase c = GetParam();
   std::mt19937_64 rng{4321u + static_cast<unsigned>(c.links) + (c.shape == Shape::spatial ? 100u : 0u)};
   Worst worst;
   for (int trial = 0; trial < 20; ++trial) {
@@ -108,15 +108,15 @@ TEST_P(FastDynamicsVsLagrangian, AgreeToRoundOff) {
   EXPECT_LT(worst.forward, kForwardTol);
 }
 
-std::vector<Case> all_cases() {
-  std::vector<Case> out;
+std::vector<FastCase> all_cases() {
+  std::vector<FastCase> out;
   for (Shape s : {Shape::planar, Shape::spatial})
     for (int n = 1; n <= 8; ++n) out.push_back({s, n});
   return out;
 }
 
 INSTANTIATE_TEST_SUITE_P(RandomArms, FastDynamicsVsLagrangian, ::testing::ValuesIn(all_cases()),
-                         [](const ::testing::TestParamInfo<Case>& p) {
+                         [](const ::testing::TestParamInfo<FastCase>& p) {
                            return std::string(p.param.shape == Shape::planar ? "planar" : "spatial") +
                                   std::to_string(p.param.links);
                          });

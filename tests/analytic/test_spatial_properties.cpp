@@ -33,7 +33,7 @@ using Matrix = Eigen::MatrixXd;
 
 constexpr int kTrials = 20;
 
-struct Case {
+struct SpatialCase {
   std::string name;
   int links;  // 0: a committed model file
 };
@@ -42,7 +42,7 @@ Arm model(const std::string& name) {
   return load_arm_file(std::string(CROSSDYN_SOURCE_DIR) + "/models/" + name + ".yaml");
 }
 
-class Spatial : public ::testing::TestWithParam<Case> {
+class Spatial : public ::testing::TestWithParam<SpatialCase> {
  protected:
   std::mt19937_64 rng{777u + static_cast<unsigned>(GetParam().links)};
   // The arm of one trial: the model file, or a fresh random spatial arm.
@@ -353,8 +353,8 @@ TEST_P(Spatial, MomentumAboutTheBaseAxisIsConservedWithoutGravity) {
   EXPECT_LT((ne - m.angular_momentum(q, qd)).norm(), 1e-13 * scale);
 }
 
-std::vector<Case> cases() {
-  std::vector<Case> c = {{"arm3d", 0}, {"arm4_oblique", 0}};
+std::vector<SpatialCase> cases() {
+  std::vector<SpatialCase> c = {{"arm3d", 0}, {"arm4_oblique", 0}};
   for (int n = 1; n <= 6; ++n) c.push_back({"random" + std::to_string(n), n});
   return c;
 }

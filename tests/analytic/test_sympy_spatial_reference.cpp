@@ -20,7 +20,7 @@ namespace {
 using Vector = Eigen::VectorXd;
 using Matrix = Eigen::MatrixXd;
 
-struct Case {
+struct SympySpatialCase {
   Arm arm;
   Vector q, qd, qdd;
   Vector tau, h, G;         // [N·m]
@@ -32,9 +32,9 @@ const char* const kFile = "tests/data/sympy_spatial_reference.csv";
 
 // One row: n; per link length, width, height, mass, damping, kx, ky, kz;
 // gx, gy, gz; q; qd; qdd; tau; M (row-major); h; G; T; U.
-std::vector<Case> load_cases() {
+std::vector<SympySpatialCase> load_spatial_cases() {
   std::ifstream in(std::string(CROSSDYN_SOURCE_DIR) + "/" + kFile);
-  std::vector<Case> cases;
+  std::vector<SympySpatialCase> cases;
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
@@ -48,7 +48,7 @@ std::vector<Case> load_cases() {
       ADD_FAILURE() << kFile << ": a row of " << n << " links has " << v.size() << " fields, not " << want;
       continue;
     }
-    Case c;
+    SympySpatialCase c;
     std::size_t k = 1;
     for (int i = 0; i < n; ++i, k += 8) {
       Link l{v[k], v[k + 1], v[k + 2], v[k + 3], v[k + 4]};
@@ -77,11 +77,11 @@ double relative(const Matrix& x, const Matrix& ref, double scale) {
 }
 
 TEST(SympySpatialReference, LagrangianAndNewtonEulerAgreeTo1e12Relative) {
-  const std::vector<Case> cases = load_cases();
+  const std::vector<SympySpatialCase> cases = load_spatial_cases();
   ASSERT_EQ(cases.size(), 24u) << kFile << " missing or truncated";
   double worst_lag = 0.0, worst_rnea = 0.0;
   int oblique = 0;
-  for (const Case& c : cases) {
+  for (const SympySpatialCase& c : cases) {
     const int n = c.arm.dof();
     for (const Link& l : c.arm.links)
       oblique += (l.axis[0] != 0.0) + (l.axis[1] != 0.0) + (l.axis[2] != 0.0) > 1;

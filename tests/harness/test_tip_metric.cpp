@@ -10,7 +10,7 @@
 // rotation by up to 6.1e-13 rad (test_metrics_by_hand), which moves its tip
 // by up to 1.5 m times that; measured: the tip distance is off the closed
 // form by 9.2e-13 m at worst (1.7e-13 m at the peak), and the reference's
-// own tip error is 6.7e-13 m. kAbs = 1e-11 m is ~11x the worst.
+// own tip error is 6.7e-13 m. kTipAbs = 1e-11 m is ~11x the worst.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,8 +27,8 @@ namespace fs = std::filesystem;
 using Json = results::Json;
 namespace p = prescribed;
 
-constexpr double kAbs = 1e-11;  // [m], see above
-constexpr double kLink2 = 0.5;  // a_2 of prescribed_arm2_no_gravity.yaml [m]
+constexpr double kTipAbs = 1e-11;  // [m], see above
+constexpr double kLink2 = 0.5;     // a_2 of prescribed_arm2_no_gravity.yaml [m]
 
 double chord(double t) { return 2.0 * kLink2 * std::abs(std::sin(p::offset(t) / 2.0)); }
 
@@ -47,11 +47,11 @@ TEST(TipMetric, IsTheDistanceBetweenTheTwoTipsByHand) {
     if (sc["name"] == "free_swing") run = &sc["runs"][0];
   ASSERT_NE(run, nullptr);
   const Json& m = (*run)["metrics"];
-  EXPECT_NEAR(m["tip_max_error"].get<double>(), chord(p::kPeak), kAbs) << "2 a_2 sin(α t_p² / 2)";
-  EXPECT_LT(m["reference_tip_error"].get<double>(), kAbs);
+  EXPECT_NEAR(m["tip_max_error"].get<double>(), chord(p::kPeak), kTipAbs) << "2 a_2 sin(α t_p² / 2)";
+  EXPECT_LT(m["reference_tip_error"].get<double>(), kTipAbs);
   const std::vector<double> t = (*run)["series"]["t"], tip = (*run)["series"]["tip_error"];
   ASSERT_EQ(tip.size(), t.size());
-  for (std::size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(tip[k], chord(t[k]), kAbs) << "t = " << t[k];
+  for (std::size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(tip[k], chord(t[k]), kTipAbs) << "t = " << t[k];
 }
 
 }  // namespace

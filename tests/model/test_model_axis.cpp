@@ -33,7 +33,7 @@ std::string with_axis(const std::string& axis) {
 
 Arm parse(const std::string& axis) { return parse_arm_yaml(with_axis(axis), "m.yaml", "m"); }
 
-std::string error_of(const std::string& axis) {
+std::string axis_error_of(const std::string& axis) {
   try {
     parse(axis);
   } catch (const InputError& e) {
@@ -78,37 +78,46 @@ TEST(ModelAxis, LengthWithin1e9OfOneIsAcceptedAndNormalised) {
 }
 
 TEST(ModelAxis, LengthMoreThan1e9FromOne) {
-  EXPECT_THAT(error_of("[1, 1, 0]"), HasSubstr("m.yaml:5: links[1].axis: must be a unit vector"));
-  EXPECT_THAT(error_of("[1, 1, 0]"), HasSubstr("1.4142135623730951"));
-  EXPECT_THAT(error_of("[0, 0, 1.000000002]"), HasSubstr("m.yaml:5: links[1].axis: must be a unit vector"));
+  EXPECT_THAT(axis_error_of("[1, 1, 0]"), HasSubstr("m.yaml:5: links[1].axis: must be a unit vector"));
+  EXPECT_THAT(axis_error_of("[1, 1, 0]"), HasSubstr("1.4142135623730951"));
+  EXPECT_THAT(axis_error_of("[0, 0, 1.000000002]"),
+              HasSubstr("m.yaml:5: links[1].axis: must be a unit vector"));
 }
 
 TEST(ModelAxis, ZeroVector) {
-  EXPECT_THAT(error_of("[0, 0, 0]"), HasSubstr("m.yaml:5: links[1].axis: the zero vector has no direction"));
+  EXPECT_THAT(axis_error_of("[0, 0, 0]"),
+              HasSubstr("m.yaml:5: links[1].axis: the zero vector has no direction"));
 }
 
 TEST(ModelAxis, UnknownName) {
-  EXPECT_THAT(error_of("w"), HasSubstr("m.yaml:5: links[1].axis: unknown axis 'w'"));
-  EXPECT_THAT(error_of("X"), HasSubstr("m.yaml:5: links[1].axis: unknown axis 'X'"));  // names are lower case
-  EXPECT_THAT(error_of("1"), HasSubstr("m.yaml:5: links[1].axis: unknown axis '1'"));
+  EXPECT_THAT(axis_error_of("w"), HasSubstr("m.yaml:5: links[1].axis: unknown axis 'w'"));
+  EXPECT_THAT(axis_error_of("X"),
+              HasSubstr("m.yaml:5: links[1].axis: unknown axis 'X'"));  // names are lower case
+  EXPECT_THAT(axis_error_of("1"), HasSubstr("m.yaml:5: links[1].axis: unknown axis '1'"));
 }
 
 TEST(ModelAxis, NotThreeNumbers) {
-  EXPECT_THAT(error_of("[0, 1]"), HasSubstr("m.yaml:5: links[1].axis: a vector needs 3 numbers"));
-  EXPECT_THAT(error_of("[0, 0, 1, 0]"), HasSubstr("m.yaml:5: links[1].axis: a vector needs 3 numbers"));
-  EXPECT_THAT(error_of("[0, up, 0]"), HasSubstr("m.yaml:5: links[1].axis: component 2 'up' is not a number"));
-  EXPECT_THAT(error_of("[0, [1], 0]"), HasSubstr("m.yaml:5: links[1].axis: component 2 must be a number"));
+  EXPECT_THAT(axis_error_of("[0, 1]"), HasSubstr("m.yaml:5: links[1].axis: a vector needs 3 numbers"));
+  EXPECT_THAT(axis_error_of("[0, 0, 1, 0]"), HasSubstr("m.yaml:5: links[1].axis: a vector needs 3 numbers"));
+  EXPECT_THAT(axis_error_of("[0, up, 0]"),
+              HasSubstr("m.yaml:5: links[1].axis: component 2 'up' is not a number"));
+  EXPECT_THAT(axis_error_of("[0, [1], 0]"),
+              HasSubstr("m.yaml:5: links[1].axis: component 2 must be a number"));
 }
 
 TEST(ModelAxis, NotFinite) {
-  EXPECT_THAT(error_of("[0, .nan, 1]"), HasSubstr("m.yaml:5: links[1].axis: component 2 must be finite"));
-  EXPECT_THAT(error_of("[.inf, 0, 0]"), HasSubstr("m.yaml:5: links[1].axis: component 1 must be finite"));
-  EXPECT_THAT(error_of("[0, 0, -.inf]"), HasSubstr("m.yaml:5: links[1].axis: component 3 must be finite"));
+  EXPECT_THAT(axis_error_of("[0, .nan, 1]"),
+              HasSubstr("m.yaml:5: links[1].axis: component 2 must be finite"));
+  EXPECT_THAT(axis_error_of("[.inf, 0, 0]"),
+              HasSubstr("m.yaml:5: links[1].axis: component 1 must be finite"));
+  EXPECT_THAT(axis_error_of("[0, 0, -.inf]"),
+              HasSubstr("m.yaml:5: links[1].axis: component 3 must be finite"));
 }
 
 TEST(ModelAxis, NeitherAScalarNorAList) {
-  EXPECT_THAT(error_of("{x: 1}"), HasSubstr("m.yaml:5: links[1].axis: must be x, y, z or a unit vector"));
-  EXPECT_THAT(error_of("~"), HasSubstr("m.yaml:5: links[1].axis: must be x, y, z or a unit vector"));
+  EXPECT_THAT(axis_error_of("{x: 1}"),
+              HasSubstr("m.yaml:5: links[1].axis: must be x, y, z or a unit vector"));
+  EXPECT_THAT(axis_error_of("~"), HasSubstr("m.yaml:5: links[1].axis: must be x, y, z or a unit vector"));
 }
 
 TEST(ModelAxis, ValidateArmChecksAxesOfArmsBuiltInCode) {

@@ -169,7 +169,7 @@ class Divergence final : public Scenario {
   double runaway_;
 };
 
-ScenarioType make_type() {
+ScenarioType make_divergence_type() {
   ScenarioType t;
   t.name = "divergence";
   t.summary = "drive the engine to blow up (huge torque or dt): the blow-up's step, time and quantity";
@@ -195,7 +195,7 @@ ScenarioType make_type() {
 }  // namespace
 
 const ScenarioType& divergence_scenario() {
-  static const ScenarioType type = make_type();
+  static const ScenarioType type = make_divergence_type();
   return type;
 }
 

@@ -69,7 +69,7 @@ class IntegratorMatched final : public Scenario {
   double dt_;
 };
 
-ScenarioType make_type() {
+ScenarioType make_integrator_matched_type() {
   ScenarioType t;
   t.name = "integrator_matched";
   t.summary = "each engine against the analytic model stepped with the engine's own scheme";
@@ -88,7 +88,7 @@ ScenarioType make_type() {
 }  // namespace
 
 const ScenarioType& integrator_matched_scenario() {
-  static const ScenarioType type = make_type();
+  static const ScenarioType type = make_integrator_matched_type();
   return type;
 }
 

@@ -102,7 +102,7 @@ class InverseDynamics final : public Scenario {
   std::uint64_t seed_;
 };
 
-ScenarioType make_type() {
+ScenarioType make_inverse_dynamics_type() {
   ScenarioType t;
   t.name = "inverse_dynamics";
   t.summary = "K seeded random states; τ, M, bias, G, Coriolis against the analytic model";
@@ -130,7 +130,7 @@ ScenarioType make_type() {
 }  // namespace
 
 const ScenarioType& inverse_dynamics_scenario() {
-  static const ScenarioType type = make_type();
+  static const ScenarioType type = make_inverse_dynamics_type();
   return type;
 }
 

@@ -80,7 +80,7 @@ class Kinematics final : public Scenario {
   std::uint64_t seed_;
 };
 
-ScenarioType make_type() {
+ScenarioType make_kinematics_type() {
   ScenarioType t;
   t.name = "kinematics";
   t.summary = "K seeded random states; tip position and 6 x N tip Jacobian against the analytic kinematics";
@@ -105,7 +105,7 @@ ScenarioType make_type() {
 }  // namespace
 
 const ScenarioType& kinematics_scenario() {
-  static const ScenarioType type = make_type();
+  static const ScenarioType type = make_kinematics_type();
   return type;
 }
 

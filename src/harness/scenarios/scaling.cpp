@@ -149,7 +149,7 @@ class Scaling final : public Scenario {
   double dt_;
 };
 
-ScenarioType make_type() {
+ScenarioType make_scaling_type() {
   ScenarioType t;
   t.name = "scaling";
   t.summary = "step and inverse-dynamics time on generated arms of N links: the cost exponent p of t ∝ N^p";
@@ -196,7 +196,7 @@ ScenarioType make_type() {
 }  // namespace
 
 const ScenarioType& scaling_scenario() {
-  static const ScenarioType type = make_type();
+  static const ScenarioType type = make_scaling_type();
   return type;
 }
 

@@ -139,7 +139,7 @@ class TimestepSweep final : public Scenario {
   int repetitions_;  // runs per dt; the fastest is the speed
 };
 
-ScenarioType make_type() {
+ScenarioType make_timestep_sweep_type() {
   ScenarioType t;
   t.name = "timestep_sweep";
   t.summary = "a trajectory scenario (base) at every dt of dts: convergence order and speed";
@@ -167,7 +167,7 @@ ScenarioType make_type() {
 }  // namespace
 
 const ScenarioType& timestep_sweep_scenario() {
-  static const ScenarioType type = make_type();
+  static const ScenarioType type = make_timestep_sweep_type();
   return type;
 }
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -21,6 +23,18 @@ inline std::unique_ptr<Engine> make_engine(const std::string& id, const Arm& arm
   config.options = std::move(options);
   return Registry::instance().create(EngineId::parse(id), arm, config);
 }
+
+// max |x - ref| over max(1, max |ref|): relative on random arms (qdd up to
+// ~1e3 rad/s^2), absolute on small entries.
+inline double relative(const Eigen::MatrixXd& x, const Eigen::MatrixXd& ref) {
+  return (x - ref).cwiseAbs().maxCoeff() / std::max(1.0, ref.cwiseAbs().maxCoeff());
+}
+
+// A named arm for a parameterised check.
+struct ArmCase {
+  std::string name;
+  Arm arm;
+};
 
 inline bool has_engine(const std::string& name) { return Registry::instance().find(name) != nullptr; }
 

@@ -22,16 +22,7 @@ using Matrix = Eigen::MatrixXd;
 // absolute on the default arm.
 constexpr double kTol = 1e-12;
 
-double relative(const Matrix& x, const Matrix& ref) {
-  return (x - ref).cwiseAbs().maxCoeff() / std::max(1.0, ref.cwiseAbs().maxCoeff());
-}
-
-struct Case {
-  std::string name;
-  Arm arm;
-};
-
-std::vector<Case> cases() {
+std::vector<ArmCase> cases() {
   std::mt19937_64 rng(20240611);
   return {{"arm3", arm3()},
           {"random5_damped", random_arm(rng, 5, true)},
@@ -46,7 +37,7 @@ class BulletMultiBody : public ::testing::Test {
 
 TEST_F(BulletMultiBody, ForwardDynamicsMatchesLagrangian) {
   for (const std::string variant : {"euler", "rk4"}) {
-    for (const Case& c : cases()) {
+    for (const ArmCase& c : cases()) {
       const Lagrangian model(c.arm);
       auto engine = make_engine("bullet:" + variant, c.arm);
       std::mt19937_64 rng(7);
@@ -70,7 +61,7 @@ TEST_F(BulletMultiBody, ForwardDynamicsMatchesLagrangian) {
 }
 
 TEST_F(BulletMultiBody, DerivedInverseMassMatrixAndBiasMatchLagrangian) {
-  for (const Case& c : cases()) {
+  for (const ArmCase& c : cases()) {
     const Lagrangian model(c.arm);
     auto engine = make_engine("bullet", c.arm);
     std::mt19937_64 rng(11);
@@ -154,7 +145,7 @@ TEST_F(BulletMultiBody, ExactlyOneStepOfDtPerCall) {
 }
 
 TEST_F(BulletMultiBody, EulerMatchesAnalyticEulerToRoundOff) {
-  for (const Case& c : cases()) {
+  for (const ArmCase& c : cases()) {
     const int n = c.arm.dof();
     auto bullet = make_engine("bullet:euler", c.arm, 1e-4);
     auto reference = make_engine("analytic:euler", c.arm, 1e-4);
@@ -198,7 +189,7 @@ TEST_F(BulletMultiBody, Rk4FollowsTheReference) {
 }
 
 TEST_F(BulletMultiBody, EnergyFromLinkStatesMatchesModel) {
-  for (const Case& c : cases()) {
+  for (const ArmCase& c : cases()) {
     const int n = c.arm.dof();
     const Lagrangian model(c.arm);
     auto engine = make_engine("bullet:rk4", c.arm, 1e-3);

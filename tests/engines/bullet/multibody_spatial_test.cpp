@@ -14,16 +14,7 @@
 namespace crossdyn::testing {
 namespace {
 
-double relative(const Matrix& x, const Matrix& ref) {
-  return (x - ref).cwiseAbs().maxCoeff() / std::max(1.0, ref.cwiseAbs().maxCoeff());
-}
-
-struct Case {
-  std::string name;
-  Arm arm;
-};
-
-std::vector<Case> spatial_cases() {
+std::vector<ArmCase> spatial_cases() {
   std::mt19937_64 rng(20240612);
   return {{"arm3d", model_arm("arm3d")},
           {"arm4_oblique", model_arm("arm4_oblique")},
@@ -71,7 +62,7 @@ TEST(BulletF32Spatial, ContractTorqueOnArm3dToSinglePrecision) {
 // states, relative to the largest entry of the reference.
 TEST_F(BulletSpatial, DynamicsMatchNewtonEulerAndTheLagrangian) {
   for (const std::string variant : {"euler", "rk4"}) {
-    for (const Case& c : spatial_cases()) {
+    for (const ArmCase& c : spatial_cases()) {
       const analytic::NewtonEulerT<double> model(c.arm);
       const analytic::Lagrangian lagrangian(c.arm);
       auto engine = make_engine("bullet:" + variant, c.arm);
@@ -111,7 +102,7 @@ TEST_F(BulletSpatial, DynamicsMatchNewtonEulerAndTheLagrangian) {
 
 TEST(BulletF32Spatial, ForwardDynamicsToSinglePrecision) {
   if (!has_engine("bullet-f32")) GTEST_SKIP() << "bullet-f32 not built" << registry_problems();
-  for (const Case& c : spatial_cases()) {
+  for (const ArmCase& c : spatial_cases()) {
     const analytic::NewtonEulerT<double> model(c.arm);
     auto engine = make_engine("bullet-f32", c.arm);
     std::mt19937_64 rng(17);
@@ -211,7 +202,7 @@ TEST_F(BulletSpatial, Rk4FollowsTheReference) {
 // semi-implicit Euler): the same scheme, so they agree to round-off. 0.5 s
 // at dt 1e-4 from the reference state, with a constant random torque.
 TEST_F(BulletSpatial, EulerMatchesAnalyticEulerToRoundOff) {
-  for (const Case& c : spatial_cases()) {
+  for (const ArmCase& c : spatial_cases()) {
     const int n = c.arm.dof();
     const double dt = 1e-4;
     std::mt19937_64 rng(5);
@@ -240,7 +231,7 @@ TEST_F(BulletSpatial, EulerMatchesAnalyticEulerToRoundOff) {
 // Energy from Bullet's link states (T from link frames' omega and the
 // diagonal inertia) against the contract's energy from Newton–Euler.
 TEST_F(BulletSpatial, EnergyFromLinkStatesMatchesTheContract) {
-  for (const Case& c : spatial_cases()) {
+  for (const ArmCase& c : spatial_cases()) {
     const int n = c.arm.dof();
     auto engine = make_engine("bullet:rk4", c.arm, 1e-3);
     std::mt19937_64 rng(9);

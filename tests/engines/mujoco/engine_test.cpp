@@ -12,19 +12,14 @@
 #include "analytic/lagrangian.hpp"
 #include "engine/registry.hpp"
 #include "model/model_file.hpp"
+#include "mujoco_test_support.hpp"
 
 namespace crossdyn {
 namespace {
 
 using Vector = Eigen::VectorXd;
 
-std::unique_ptr<Engine> make(const std::string& id, const Arm& arm, double dt = 1e-3) {
-  Registry& r = Registry::instance();
-  if (!r.find("mujoco")) r.load_plugin(CROSSDYN_MUJOCO_PLUGIN);
-  EngineConfig config;
-  config.dt = dt;
-  return r.create(EngineId::parse(id), arm, config);
-}
+using crossdyn::testing::make_engine;
 
 Arm damped_arm() {
   Arm arm = default_arm();
@@ -56,7 +51,7 @@ class MujocoVsLagrangian : public ::testing::TestWithParam<std::string> {};
 TEST_P(MujocoVsLagrangian, InverseForwardMassBiasEnergy) {
   for (const Arm& arm : {default_arm(), damped_arm()}) {
     SCOPED_TRACE(arm.name + " " + GetParam());
-    auto engine = make(GetParam(), arm);
+    auto engine = make_engine(GetParam(), arm);
     const analytic::Lagrangian ref(arm);
     States states(arm.dof());
     double worst_tau = 0.0, worst_qdd = 0.0;
@@ -83,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(Variants, MujocoVsLagrangian,
                          [](const auto& p) { return p.param.substr(p.param.find(':') + 1); });
 
 TEST(MujocoEngine, QueriesLeaveTheStateAlone) {
-  auto engine = make("mujoco:rk4", default_arm());
+  auto engine = make_engine("mujoco:rk4", default_arm());
   const Vector q0 = Vector::LinSpaced(3, 0.3, -0.2), qd0 = Vector::LinSpaced(3, 0.1, 0.5);
   engine->set_state(q0, qd0);
   const Vector zero = Vector::Zero(3);
@@ -99,7 +94,7 @@ TEST(MujocoEngine, QueriesLeaveTheStateAlone) {
   EXPECT_EQ(engine->qd(), qd1);
   engine->step(zero);
   // ...change nothing: same as a run without them.
-  auto plain = make("mujoco:rk4", default_arm());
+  auto plain = make_engine("mujoco:rk4", default_arm());
   plain->set_state(q0, qd0);
   plain->step(zero);
   plain->step(zero);
@@ -111,7 +106,7 @@ TEST(MujocoEngine, EulerStepIsSemiImplicitEuler) {
   // Undamped: MuJoCo's Euler is qd += h qdd(q, qd); q += h qd.
   const Arm arm = default_arm();
   const double h = 1e-3;
-  auto engine = make("mujoco:euler", arm, h);
+  auto engine = make_engine("mujoco:euler", arm, h);
   const analytic::Lagrangian ref(arm);
   Vector q = Vector::LinSpaced(3, 0.3, 0.1), qd = Vector::LinSpaced(3, -0.4, 0.7);
   const Vector tau = Vector::LinSpaced(3, 1.0, -2.0);
@@ -133,7 +128,7 @@ TEST(MujocoEngine, EulerTreatsDampingImplicitly) {
   // O(h) in qd per unit time).
   const Arm arm = damped_arm();
   const double h = 1e-3;
-  auto engine = make("mujoco:euler", arm, h);
+  auto engine = make_engine("mujoco:euler", arm, h);
   const analytic::Lagrangian ref(arm);
   const Vector q = Vector::LinSpaced(3, 0.3, 0.1), qd = Vector::LinSpaced(3, -0.4, 0.7);
   const Vector tau = Vector::LinSpaced(3, 1.0, -2.0);
@@ -152,14 +147,14 @@ TEST(MujocoEngine, EulerTreatsDampingImplicitly) {
 }
 
 TEST(MujocoEngine, InfoAndExport) {
-  auto engine = make("mujoco", default_arm());
+  auto engine = make_engine("mujoco", default_arm());
   const EngineInfo i = engine->info();
   EXPECT_EQ(i.id(), "mujoco:euler");
   EXPECT_EQ(i.version, std::string(mj_versionString()));  // "2.2.2"
   EXPECT_EQ(i.precision, "float64");
   EXPECT_EQ(i.coordinates, "reduced");
   EXPECT_EQ(i.integrator_order, 1);
-  EXPECT_EQ(make("mujoco:rk4", default_arm())->info().integrator_order, 4);
+  EXPECT_EQ(make_engine("mujoco:rk4", default_arm())->info().integrator_order, 4);
   const LoadedEngine* loaded = Registry::instance().find("mujoco");
   ASSERT_NE(loaded, nullptr);
   EXPECT_EQ(loaded->plugin->export_formats(), std::vector<std::string>{"mjcf"});
@@ -169,12 +164,12 @@ TEST(MujocoEngine, InfoAndExport) {
   EngineConfig config;
   config.options["typo"] = "1";
   EXPECT_THROW(Registry::instance().create(EngineId::parse("mujoco"), default_arm(), config), InputError);
-  EXPECT_THROW(make("mujoco:rk45", default_arm()), InputError);
+  EXPECT_THROW(make_engine("mujoco:rk45", default_arm()), InputError);
 }
 
 TEST(MujocoEngine, DivergenceIsAnError) {
   // A huge torque drives qacc past MuJoCo's bad-number threshold (1e10).
-  auto engine = make("mujoco:euler", default_arm());
+  auto engine = make_engine("mujoco:euler", default_arm());
   EXPECT_THROW(engine->step(Vector::Constant(3, 1e300)), EngineError);
 }
 

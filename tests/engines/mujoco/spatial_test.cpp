@@ -30,6 +30,7 @@
 #include "analytic/newton_euler.hpp"
 #include "engine/registry.hpp"
 #include "model/model_file.hpp"
+#include "mujoco_test_support.hpp"
 
 namespace crossdyn {
 namespace {
@@ -37,14 +38,7 @@ namespace {
 using Vector = Eigen::VectorXd;
 using Matrix = Eigen::MatrixXd;
 
-std::unique_ptr<Engine> make(const std::string& id, const Arm& arm, double dt = 1e-3) {
-  Registry& r = Registry::instance();
-  if (!r.find("mujoco")) r.load_plugin(CROSSDYN_MUJOCO_PLUGIN);
-  if (!r.find("analytic")) r.load_plugin(CROSSDYN_ANALYTIC_PLUGIN);
-  EngineConfig config;
-  config.dt = dt;
-  return r.create(EngineId::parse(id), arm, config);
-}
+using crossdyn::testing::make_engine;
 
 Arm model(const std::string& name) {
   return load_arm_file(std::string(CROSSDYN_SOURCE_DIR) + "/models/" + name + ".yaml");
@@ -77,7 +71,7 @@ double relative(const Matrix& got, const Matrix& want) {
 // The contract's torque.
 
 TEST(MujocoSpatial, ReproducesTheContractTorqueOnArm3d) {
-  auto engine = make("mujoco", model("arm3d"));
+  auto engine = make_engine("mujoco", model("arm3d"));
   const Vector q = Eigen::Vector3d(0.1, 0.2, 0.3), qd = Eigen::Vector3d(0.5, -0.7, 0.9),
                qdd = Eigen::Vector3d(1.0, 2.0, 3.0);
   const Vector tau = engine->inverse_dynamics(q, qd, qdd);
@@ -191,7 +185,7 @@ class MujocoSpatialDynamics : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MujocoSpatialDynamics, MatchesTheAnalyticModels) {
   for (const Arm& arm : {model("arm3d"), model("arm4_oblique"), damped_arm3d()}) {
-    auto engine = make(GetParam(), arm);
+    auto engine = make_engine(GetParam(), arm);
     for (const Reference& reference : {newton_euler(arm), lagrangian(arm)}) {
       SCOPED_TRACE(arm.name + " vs " + reference.name);
       const DynamicsResiduals r = dynamics_residuals(*engine, reference);
@@ -221,7 +215,7 @@ TEST(MujocoSpatial, SwappedWidthHeightFailsOnArm3dButNotOnArm3) {
     for (int j = 0; j < truth.dof(); ++j) {
       Arm wrong = truth;
       std::swap(wrong.links[j].width, wrong.links[j].height);  // Iyy <-> Izz of link j+1
-      auto engine = make("mujoco", wrong);
+      auto engine = make_engine("mujoco", wrong);
       for (const Reference& reference : {newton_euler(truth), lagrangian(truth)}) {
         const DynamicsResiduals r = dynamics_residuals(*engine, reference, 50);
         print(std::string(name) + " with link " + std::to_string(j + 1) + " width <-> height vs " +
@@ -294,7 +288,7 @@ TEST(MujocoSpatial, TipPositionAndJacobian) {
   for (const char* name : {"arm3", "arm3d", "arm4_oblique"}) {
     SCOPED_TRACE(name);
     const Arm arm = model(name);
-    auto engine = make("mujoco", arm);
+    auto engine = make_engine("mujoco", arm);
     const Capabilities caps = engine->capabilities();
     EXPECT_EQ(caps.tip_position.support, Support::native);
     EXPECT_EQ(caps.tip_jacobian.support, Support::native);
@@ -351,7 +345,7 @@ TEST(MujocoSpatial, TipAtZeroIsTheStretchedArm) {
   // q = 0: every link along +x, the tip at (Σ a_i, 0, 0), every joint axis
   // reads in the world as in its link frame.
   const Arm arm = model("arm4_oblique");
-  auto engine = make("mujoco", arm);
+  auto engine = make_engine("mujoco", arm);
   const Vector zero = Vector::Zero(arm.dof());
   double reach = 0.0;
   for (const Link& l : arm.links) reach += l.length;
@@ -391,7 +385,7 @@ TEST(MujocoSpatial, Rk4FollowsTheReference) {
     const int n = arm.dof();
     const Vector tau = Vector::Zero(n);
     const auto f = newton_euler_acceleration(arm, tau);
-    auto engine = make("mujoco:rk4", arm, dt);
+    auto engine = make_engine("mujoco:rk4", arm, dt);
     Vector q = initial(n, 0.3, -0.5), qd = initial(n, 0.8, -1.2);
     Vector q_fine = q, qd_fine = qd;
     engine->set_state(q, qd);
@@ -425,7 +419,7 @@ TEST(MujocoSpatial, EulerIsSemiImplicitEulerOverNewtonEuler) {
   const Arm arm = model("arm3d");
   const Vector tau = Eigen::Vector3d(1.0, -2.0, 0.5);
   const auto f = newton_euler_acceleration(arm, tau);
-  auto engine = make("mujoco:euler", arm, h);
+  auto engine = make_engine("mujoco:euler", arm, h);
   Vector q = initial(3, 0.3, -0.5), qd = initial(3, 0.8, -1.2);
   engine->set_state(q, qd);
   double worst_q = 0.0, worst_qd = 0.0;
@@ -454,8 +448,8 @@ TEST(MujocoSpatial, EulerIsAnalyticEuler) {
   const double h = 1e-3;
   const Arm arm = model("arm3d");
   const Vector tau = Eigen::Vector3d(1.0, -2.0, 0.5);
-  auto mujoco = make("mujoco:euler", arm, h);
-  auto analytic = make("analytic:euler", arm, h);
+  auto mujoco = make_engine("mujoco:euler", arm, h);
+  auto analytic = make_engine("analytic:euler", arm, h);
   ASSERT_EQ(mujoco->info().matched_integrator, "euler");
   const Vector q0 = initial(3, 0.3, -0.5), qd0 = initial(3, 0.8, -1.2);
   mujoco->set_state(q0, qd0);
@@ -479,8 +473,8 @@ TEST(MujocoSpatial, EulerIsAnalyticEuler) {
 // What the engine says about itself.
 
 TEST(MujocoSpatial, InfoSaysTrueThingsAboutASpatialArm) {
-  auto spatial = make("mujoco", model("arm3d"));
-  auto planar = make("mujoco", model("arm3"));
+  auto spatial = make_engine("mujoco", model("arm3d"));
+  auto planar = make_engine("mujoco", model("arm3"));
   const EngineInfo s = spatial->info(), p = planar->info();
   EXPECT_EQ(s.version_source, "library");
   auto note = [](const EngineInfo& i, const std::string& setting) {
