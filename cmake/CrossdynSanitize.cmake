@@ -21,8 +21,12 @@ if(CROSSDYN_SANITIZE OR CROSSDYN_FUZZ)
   # part of CI. -O1 is what ASan's documentation recommends; -g1 keeps the
   # line tables a finding's stack trace needs.
   add_compile_options(-O1 -g1)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow: clang's `undefined` has it, GCC's does not; a double
+  # outside int's range cast to int is what the suite fuzzer found in CI
+  # (jobs: 2e12, 2026-12-15) and the GCC tree had replayed it unnoticed.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
   # Eigen trusts glibc's malloc to be 16-byte aligned, and so frees with
   # plain free(), only when __SANITIZE_ADDRESS__ is not defined
   # (Eigen/src/Core/util/Memory.h); otherwise it uses its own over-aligned
