@@ -13,12 +13,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-normal=1 sanitize=0 fuzz=0
+normal=1 sanitize=0 fuzz=0 shards=OFF
 for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=1 ;;
     --fuzz) fuzz=1 ;;
-    --ci) sanitize=1 fuzz=1 ;;
+    --ci) sanitize=1 fuzz=1 shards=ON ;;
     --only-sanitize) normal=0 sanitize=1 ;;
     --only-fuzz) normal=0 fuzz=1 ;;
     *) echo "test.sh: unknown option $arg (see the comment at the top)" >&2; exit 2 ;;
@@ -29,6 +29,14 @@ done
 jobs=$(nproc)
 start=$SECONDS
 stamp() { echo "== [$((SECONDS - start)) s] $*" >&2; }
+# The GoogleTest cases behind a tree's shards (cmake/CrossdynTests.cmake):
+# GoogleTest's own summary lines in ctest's log, summed.
+count_cases() {
+  awk -v pass="$1" '/^\[  PASSED  \] [0-9]+ test/ {p += $4} /^\[  SKIPPED \] [0-9]+ test/ {s += $4}
+       /^\[  FAILED  \] [0-9]+ test/ {f += $4}
+       END {printf "%s: GoogleTest cases %d passed, %d skipped, %d failed\n", pass, p, s, f}' \
+    "$2/Testing/Temporary/LastTest.log" >&2
+}
 
 if [ $normal -eq 1 ]; then
   stamp "clang-format check"
@@ -42,15 +50,20 @@ if [ $normal -eq 1 ]; then
   # the same code, a third less compile time (tests/harness/
   # test_validate_cli.cpp: 22.2 s of CPU at -O2 -g, 14.8 s at -O2 -g1,
   # 2026-12-15), and the build is most of this pass.
+  # --ci registers each GoogleTest binary as shards, not one ctest test per
+  # case: a process start loads every plugin, and the 1917 conformance
+  # cases took 241 s of test time one by one, 12 s in one process
+  # (cmake/CrossdynTests.cmake). Without --ci, `ctest -R CASE` works here.
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_WERROR=ON \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
-    >"$build/configure.log" 2>&1 ||
+    -DCROSSDYN_CTEST_SHARDS=$shards >"$build/configure.log" 2>&1 ||
     { cat "$build/configure.log"; exit 1; }
   grep -A20 "crossdyn configure summary" "$build/configure.log" | sed -n '1,12p' >&2
   cmake --build "$build" -j"$jobs"
 
   stamp "tests"
   (cd "$build" && ctest --output-on-failure -j"$jobs" --timeout 600)
+  if [ $shards = ON ]; then count_cases "normal pass" "$build"; fi
 fi
 
 # The sanitizer pass builds with the default compiler (GCC 12) in its own
@@ -74,7 +87,14 @@ if [ $sanitize -eq 1 ]; then
   #  - the benchmarks (not built: timing under ASan measures ASan).
   stamp "configure and build with -fsanitize=address,undefined ($asan, -j$jobs)"
   mkdir -p "$asan"
+  # A unity build (8 sources per compiler run): the headers (Eigen,
+  # GoogleTest, nlohmann/json, yaml-cpp) are parsed and their templates
+  # instantiated and instrumented once per batch instead of once per file:
+  # this tree built in 646 s against 1189 s file by file (clean, 2 cores,
+  # quiet, 2026-12-15). The normal pass builds file by file, so a missing
+  # #include still fails there.
   cmake -S . -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_SANITIZE=ON \
+    -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8 \
     -DCROSSDYN_BUILD_BENCHMARKS=OFF >"$asan/configure.log" 2>&1 || { cat "$asan/configure.log"; exit 1; }
   cmake --build "$asan" -j"$jobs"
   stamp "tests under the sanitizers"
@@ -98,11 +118,7 @@ if [ $sanitize -eq 1 ]; then
     export GTEST_FILTER="-$gtest_long"
     cd "$asan" && ctest --output-on-failure -j"$jobs" --timeout 1200 -E '^(Sdk\.OutOfTreeAdapter|Scaling\.Examples)$'
   )
-  # The cases behind the shards: GoogleTest's own summary lines, summed.
-  awk '/^\[  PASSED  \] [0-9]+ test/ {p += $4} /^\[  SKIPPED \] [0-9]+ test/ {s += $4}
-       /^\[  FAILED  \] [0-9]+ test/ {f += $4}
-       END {printf "sanitizer pass: GoogleTest cases %d passed, %d skipped, %d failed\n", p, s, f}' \
-    "$asan/Testing/Temporary/LastTest.log" >&2
+  count_cases "sanitizer pass" "$asan"
 fi
 
 if [ $fuzz -eq 1 ]; then
@@ -110,6 +126,7 @@ if [ $fuzz -eq 1 ]; then
   stamp "configure $fz: clang, -fsanitize=address,undefined, libFuzzer"
   mkdir -p "$fz"
   CC=clang CXX=clang++ cmake -S . -B "$fz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_FUZZ=ON \
+    -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8 \
     -DCROSSDYN_BUILD_BENCHMARKS=OFF >"$fz/configure.log" 2>&1 || { cat "$fz/configure.log"; exit 1; }
   targets=$(cut -d' ' -f1 "$fz/fuzz-targets.txt")
   stamp "build the fuzz targets ($fz)"
@@ -117,25 +134,37 @@ if [ $fuzz -eq 1 ]; then
   cmake --build "$fz" -j"$jobs" --target $(printf 'fuzz_%s ' $targets) crossdyn-analytic
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  while read -r target seeds; do
-    stamp "fuzz_$target for $seconds s"
-    corpus="$fz/fuzz/corpus/$target"
-    crashes="$fz/fuzz/crashes/$target"
+  # One fuzzer per core at a time (each is one process on one core): the
+  # three take 2 x 60 s on two cores instead of 3 x 60 s.
+  # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: over
+  # 2 GB is a memory blow-up; both are findings, as are crashes, leaks and
+  # uncaught exceptions (an abort).
+  # -seed=1 fixes the mutation sequence, but not what an input reaches: the
+  # checkout's path is in every error message. CI found `jobs: 2e12` in
+  # src/harness/suite.cpp after 13 906 executions where a run in another
+  # directory had passed 57 135 (2026-12-15); a green run here is no promise.
+  fuzz_one() {
+    local target=$1 seeds=$2 corpus="$fz/fuzz/corpus/$1" crashes="$fz/fuzz/crashes/$1"
     mkdir -p "$corpus" "$crashes"
-    # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: over
-    # 2 GB is a memory blow-up; both are findings, as are crashes, leaks and
-    # uncaught exceptions (an abort).
-    # -seed=1: every run explores the same sequence of inputs, so a CI run
-    # repeats what was run before it landed (up to the executions that fit).
-    "$fz/fuzz_$target" -seed=1 -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
-      -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" $seeds </dev/null \
-      >"$fz/fuzz/$target.log" 2>&1 || {
+    if "$fz/fuzz_$target" -seed=1 -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+      -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" $seeds </dev/null >"$fz/fuzz/$target.log" 2>&1; then
+      grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$fz/fuzz/$target.log" | sed "s/^/fuzz_$target: /" >&2
+    else
       tail -60 "$fz/fuzz/$target.log"
       echo "test.sh: fuzz_$target found a crash, leak, hang or uncaught exception: input in $crashes/;" \
         "fix it, then add the input to tests/fuzz/regressions/$target/" >&2
-      exit 1
-    }
-    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$fz/fuzz/$target.log" | sed "s/^/fuzz_$target: /" >&2
+      return 1
+    fi
+  }
+  pids=()
+  while read -r target seeds; do
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+    stamp "fuzz_$target for $seconds s"
+    fuzz_one "$target" "$seeds" &
+    pids+=($!)
   done <"$fz/fuzz-targets.txt"
+  failed=0
+  for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
+  [ $failed -eq 0 ] || exit 1
 fi
 stamp "all passes green"
