@@ -105,7 +105,7 @@ if [ $sanitize -eq 1 ]; then
   gtest_long='Validate.CiSuitePassesAndWritesJunit:Validate.DampedSuitePasses:ShardEndToEnd.*'
   # detect_leaks: LeakSanitizer at exit (forked jobs _exit and are not checked);
   # abort_on_error so a finding is a crash ctest reports; UBSan halts (the
-  # build also says -fno-sanitize-recover=undefined).
+  # build also says -fno-sanitize-recover=all).
   # intercept_tls_get_addr=0: GCC 12's runtime takes some dynamic-TLS blocks
   # for glibc 2.19's layout (google/sanitizers#1322) and its leak checker
   # then dies scanning a bogus range ("Tracer caught signal 11", "DTLS 7 at
