@@ -13,12 +13,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-normal=1 sanitize=0 fuzz=0 shards=OFF
+normal=1 sanitize=0 fuzz=0 ci_tree=OFF
 for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=1 ;;
     --fuzz) fuzz=1 ;;
-    --ci) sanitize=1 fuzz=1 shards=ON ;;
+    --ci) sanitize=1 fuzz=1 ci_tree=ON ;;
     --only-sanitize) normal=0 sanitize=1 ;;
     --only-fuzz) normal=0 fuzz=1 ;;
     *) echo "test.sh: unknown option $arg (see the comment at the top)" >&2; exit 2 ;;
@@ -54,16 +54,18 @@ if [ $normal -eq 1 ]; then
   # case: a process start loads every plugin, and the 1917 conformance
   # cases took 241 s of test time one by one, 12 s in one process
   # (cmake/CrossdynTests.cmake). Without --ci, `ctest -R CASE` works here.
+  # --ci also unity-builds the test programs (tests/CMakeLists.txt,
+  # CROSSDYN_UNITY_TESTS); the library, CLI and plugins stay file by file.
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCROSSDYN_WERROR=ON \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
-    -DCROSSDYN_CTEST_SHARDS=$shards >"$build/configure.log" 2>&1 ||
+    -DCROSSDYN_CTEST_SHARDS=$ci_tree -DCROSSDYN_UNITY_TESTS=$ci_tree >"$build/configure.log" 2>&1 ||
     { cat "$build/configure.log"; exit 1; }
   grep -A20 "crossdyn configure summary" "$build/configure.log" | sed -n '1,12p' >&2
   cmake --build "$build" -j"$jobs"
 
   stamp "tests"
   (cd "$build" && ctest --output-on-failure -j"$jobs" --timeout 600)
-  if [ $shards = ON ]; then count_cases "normal pass" "$build"; fi
+  if [ $ci_tree = ON ]; then count_cases "normal pass" "$build"; fi
 fi
 
 # The sanitizer pass builds with the default compiler (GCC 12) in its own

@@ -1,5 +1,17 @@
 include(GoogleTest)
 
+# CROSSDYN_UNITY_TESTS (scripts/test.sh --ci): the test programs are built
+# 8 sources per compiler run, so GoogleTest, GoogleMock, Eigen and
+# nlohmann/json are parsed and instantiated once per batch. crossdyn's
+# library, CLI and plugins stay file by file (a missing #include there
+# still fails the build); the sanitizer and fuzz trees build everything
+# as a unity build (scripts/test.sh).
+option(CROSSDYN_UNITY_TESTS "Unity-build the test programs (tests/)" OFF)
+if(CROSSDYN_UNITY_TESTS)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 # Where tests find the repository's models/ and suites/.
 set(CROSSDYN_SOURCE_DIR_DEFINE CROSSDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
